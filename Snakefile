@@ -18,12 +18,11 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/aircraft.smk"
 include: "workflow/rules/flight.smk"
 include: "workflow/rules/reliability.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
     input:
-        rules.markov.output,
-        rules.aero_table.output,
-        rules.drag_polar_figure.output,
-        FLIGHT_SUMMARIES,
+        FINAL_OUTPUTS,
+        "results/manifest.json",
     default_target: True

@@ -143,6 +143,10 @@ lattice:
   vtail: {nchord: 6, nspan: 12}
   components: [[wing], [htail], [vtail]]
 
+# Which design variables get their low and high geometries; null = all of them (the study's
+# 23 geometries). The others stay at their baseline level.
+perturbed_variables: null
+
 # ---------------------------------------------------------------------------------------
 # The paper's Table 4. Control-surface variables are the control-surface chord fraction
 # (METHOD.md §8): `low` is the smaller surface, the hinge line moved aft.
@@ -240,6 +244,63 @@ tuning:
       duration_s: 80.0
       settle_s: 20.0
       amplitude: {elevator: 0.035}
+  # Interior-point multi-start refinement of the Ziegler-Nichols gains (msda.flight.optimize,
+  # METHOD.md §4). A loop is refined when its RMS error over the metric window exceeds its
+  # tolerance; the defaults are the autopilot hold limits of MIL-F-9490D (roll attitude
+  # +/-1 deg, sideslip in a coordinated turn 2 deg, airspeed +/-5 kt), applied as RMS.
+  refine:
+    tolerance_rms: {bank: 1.0, yaw: 2.0, airspeed: 5.0}   # deg, deg, kt
+    starts: 10                    # random starting points per refined loop
+    seed: 20120501                # with the case's name, seeds each loop's starting points
+    warm_start: true              # also start from the baseline geometry's optimum (same state)
+    bound_factor: 3.0             # PID upper bounds = this x the Ziegler-Nichols magnitudes
+    bound_margin: 0.02            # an optimum this close (normalized) to an upper bound is on it
+    widen_factor: 2.0             # a bound the optimum sits on is multiplied by this
+    max_widenings: 2              # per loop
+    lead_lag: {min: 0.1, max: 10.0}   # c2, c3, c4 in [min, max], c1 in [0, max]; identity = 1
+    # bounds of a loop the relay could not tune: kp commands the effector's whole authority
+    # at this error (deg, deg, kt), ki = kp / integral_time_s, kd = kp * derivative_time_s
+    fallback:
+      full_authority_error: {bank: 10.0, yaw: 5.0, airspeed: 10.0}
+      integral_time_s: 2.0
+      derivative_time_s: 1.0
+    dt_s: 0.016666666666666666    # search step, 1/60 s; the study's step decides (flight.dt_s)
+    max_iterations: 10            # trust-constr iterations per start
+    xtol: 1.0e-3                  # trust-region radius at which a start has converged
+    gtol: 1.0e-4                  # projected-gradient norm at which a start has converged
+    initial_tr_radius: 0.2        # in the normalized [0, 1] box
+    fd_step: 0.01                 # forward-difference step, normalized
+    abandon_factor: 10.0          # a candidate flight stops once proven this x worse than the best
+
+# Reachability of the linearized aircraft (msda.flight.reachability, METHOD.md §7). The
+# state is scaled by what counts as a significant change of each quantity, the inputs by
+# their authority; rank and PBH are judged at these tolerances on the scaled system.
+reachability:
+  state_scales: {velocity_fps: 10.0, rate_rad_s: 0.1, angle_rad: 0.1, position_ft: 100.0}
+  rank_tolerance: 1.0e-9        # singular values of Q below this x the largest do not count
+  pbh_tolerance: 1.0e-6         # sigma_min([sI - A, B]) / ||[A, B]|| below this: a decoupling zero
+
+# The paper's published outcomes the summary compares with (METHOD.md): its Table 5, the
+# state probabilities in percent exactly as printed, at its three mission durations.
+published:
+  state_probabilities_percent:
+    durations_h: [8.0, 20000.0, 43800.0]
+    N:  ["99.9", "67.0", "41.6"]
+    S1: ["0.01", "25.3", "42.3"]
+    S2: ["<0.001", "2.7", "3.8"]
+    S3: ["<0.001", "2.7", "3.8"]
+    S4: ["<0.001", "1.0", "3.9"]
+    S5: ["<0.001", "1.0", "3.9"]
+    S6: ["<0.001", "0.1", "0.35"]
+    S7: ["<0.001", "0.04", "0.35"]
+
+# What the report draws: the mission durations side by side in each expected value's
+# sensitivity figure (the paper's Figs. 11-13: 8 h beside 20,000 h, E_A also five years).
+report:
+  sensitivity_durations_h:
+    eg_ps: [8.0, 20000.0]
+    eg_phi_dev: [8.0, 20000.0]
+    ea: [8.0, 20000.0, 43800.0]
 
 # A case is safe when both hold over the metric window.
 safety:

@@ -5,11 +5,20 @@ description: >
   (level order, state coverage, effector availability) are made by msda.config.
 type: object
 additionalProperties: false
-required: [aircraft, aero, lattice, design_variables, components, effectors, states, mission_durations_h,
-           rate_perturbation_factors, scenario, flight, tuning, safety]
+required: [aircraft, aero, lattice, perturbed_variables, design_variables, components, effectors,
+           states, mission_durations_h, rate_perturbation_factors, scenario, flight, tuning, reachability, report,
+           published, safety]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
+  per_loop_positive:
+    type: object
+    additionalProperties: false
+    required: [bank, yaw, airspeed]
+    properties:
+      bank: {$ref: "#/$defs/positive"}
+      yaw: {$ref: "#/$defs/positive"}
+      airspeed: {$ref: "#/$defs/positive"}
   nonnegative: {type: number, minimum: 0}
   fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   identifier: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
@@ -314,6 +323,14 @@ properties:
           minItems: 1
           items: {enum: [wing, htail, vtail]}
 
+  perturbed_variables:
+    oneOf:
+      - type: "null"
+      - type: array
+        items: {$ref: "#/$defs/identifier"}
+        minItems: 1
+        uniqueItems: true
+
   design_variables:
     type: object
     minProperties: 1
@@ -421,7 +438,7 @@ properties:
   tuning:
     type: object
     additionalProperties: false
-    required: [zn_rule, relay_min_cycles, relay]
+    required: [zn_rule, relay_min_cycles, relay, refine]
     properties:
       zn_rule: {enum: [classic, some_overshoot, no_overshoot]}
       relay_min_cycles: {type: integer, minimum: 2, maximum: 20}
@@ -433,6 +450,86 @@ properties:
           bank: {$ref: "#/$defs/relay_loop"}
           yaw: {$ref: "#/$defs/relay_loop"}
           airspeed: {$ref: "#/$defs/relay_loop"}
+      refine:
+        type: object
+        additionalProperties: false
+        required: [tolerance_rms, starts, seed, warm_start, bound_factor, bound_margin,
+                   widen_factor, max_widenings, lead_lag, fallback, dt_s, max_iterations,
+                   xtol, gtol, initial_tr_radius, fd_step, abandon_factor]
+        properties:
+          tolerance_rms: {$ref: "#/$defs/per_loop_positive"}
+          starts: {type: integer, minimum: 1, maximum: 1000}
+          seed: {type: integer, minimum: 0}
+          warm_start: {type: boolean}
+          bound_factor: {type: number, exclusiveMinimum: 1.0}
+          bound_margin: {type: number, exclusiveMinimum: 0.0, exclusiveMaximum: 0.5}
+          widen_factor: {type: number, exclusiveMinimum: 1.0}
+          max_widenings: {type: integer, minimum: 0, maximum: 20}
+          lead_lag:
+            type: object
+            additionalProperties: false
+            required: [min, max]
+            properties:
+              min: {$ref: "#/$defs/positive"}
+              max: {$ref: "#/$defs/positive"}
+          fallback:
+            type: object
+            additionalProperties: false
+            required: [full_authority_error, integral_time_s, derivative_time_s]
+            properties:
+              full_authority_error: {$ref: "#/$defs/per_loop_positive"}
+              integral_time_s: {$ref: "#/$defs/positive"}
+              derivative_time_s: {$ref: "#/$defs/positive"}
+          dt_s: {$ref: "#/$defs/positive"}
+          max_iterations: {type: integer, minimum: 1, maximum: 10000}
+          xtol: {$ref: "#/$defs/positive"}
+          gtol: {$ref: "#/$defs/positive"}
+          initial_tr_radius: {type: number, exclusiveMinimum: 0.0, maximum: 1.0}
+          fd_step: {type: number, exclusiveMinimum: 0.0, maximum: 0.5}
+          abandon_factor: {type: number, exclusiveMinimum: 1.0}
+
+  report:
+    type: object
+    additionalProperties: false
+    required: [sensitivity_durations_h]
+    properties:
+      sensitivity_durations_h:
+        type: object
+        additionalProperties: false
+        required: [eg_ps, eg_phi_dev, ea]
+        properties:
+          eg_ps: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+          eg_phi_dev: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+          ea: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+
+  published:
+    type: object
+    additionalProperties: false
+    required: [state_probabilities_percent]
+    properties:
+      state_probabilities_percent:
+        type: object
+        required: [durations_h]
+        properties:
+          durations_h: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+        additionalProperties: {type: array, items: {type: string, pattern: "^(<)?[0-9.]+$"}}
+
+  reachability:
+    type: object
+    additionalProperties: false
+    required: [state_scales, rank_tolerance, pbh_tolerance]
+    properties:
+      state_scales:
+        type: object
+        additionalProperties: false
+        required: [velocity_fps, rate_rad_s, angle_rad, position_ft]
+        properties:
+          velocity_fps: {$ref: "#/$defs/positive"}
+          rate_rad_s: {$ref: "#/$defs/positive"}
+          angle_rad: {$ref: "#/$defs/positive"}
+          position_ft: {$ref: "#/$defs/positive"}
+      rank_tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      pbh_tolerance: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
 
   safety:
     type: object

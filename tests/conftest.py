@@ -67,3 +67,38 @@ def write_airframe(model, config: dict, root: Path, name: str = AIRFRAME_NAME, *
 def airframe_root(baseline_model, base_config, tmp_path_factory) -> Path:
     """A JSBSim root holding the baseline airframe (no autopilot) as ``aircraft/ka200``."""
     return write_airframe(baseline_model, base_config, tmp_path_factory.mktemp("airframe"))
+
+
+@pytest.fixture(scope="session")
+def baseline(base_config, baseline_model, tmp_path_factory):
+    """The baseline aircraft folder, with the autopilot, and its trim, written as the
+    aircraft rule writes them; and the checked study."""
+    from msda.aircraft.jsbsim_model import params_from_config
+    from msda.config import check
+    from msda.flight.autopilot import SYSTEM_NAME, authority, write_autopilot
+    from msda.flight.simulate import load_fdm
+    from msda.flight.trim import climbing_turn, trim, write_trim
+
+    propulsion, limits = params_from_config(base_config["aircraft"])
+    root = write_airframe(baseline_model, base_config, tmp_path_factory.mktemp("jsbsim"),
+                          "baseline", propulsion=propulsion, limits=limits,
+                          extra_systems=(SYSTEM_NAME,))
+    folder = root / "aircraft" / "baseline"
+    write_autopilot(folder / "Systems", authority(limits))
+    s = base_config["scenario"]
+    start = trim(load_fdm(root, "baseline", base_config["flight"]["dt_s"]),
+                 climbing_turn(s["altitude_ft"], s["airspeed_kcas"], s["bank_deg"], s["throttle"]),
+                 propulsion=propulsion)
+    trim_path = write_trim(start, root / "baseline.trim.json")
+    return folder, trim_path, check(base_config)
+
+
+def open_study_case(config: dict, baseline, state_name: str):
+    """One baseline case opened as the tune and fly jobs open it, with ``config``'s
+    scenario and flight sections."""
+    from msda.flight.case import open_case
+
+    folder, trim_path, study = baseline
+    state = {"name": state_name, "spec": config["states"][state_name],
+             "failure_sets": [sorted(s) for s in study.state_failure_sets[state_name]]}
+    return open_case(folder, trim_path, state, config["scenario"], config["flight"])

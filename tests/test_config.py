@@ -74,6 +74,12 @@ BAD = [
      ["rate_perturbation_factors", "[1.1, 1.2]"]),
     ("bad failed-engine side", ("scenario", "failed_engine"), "middle",
      ["failed_engine", "'middle'"]),
+    ("identity filter outside the lead-lag box", ("tuning", "refine", "lead_lag"),
+     {"min": 1.5, "max": 10.0}, ["tuning.refine.lead_lag", "1.5"]),
+    ("search step not dividing the record interval", ("tuning", "refine", "dt_s"), 0.03,
+     ["tuning.refine.dt_s", "0.03"]),
+    ("negative tolerance", ("tuning", "refine", "tolerance_rms", "bank"), -1.0,
+     ["tolerance_rms", "-1.0"]),
 ]
 
 

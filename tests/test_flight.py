@@ -8,45 +8,15 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import write_airframe
-from msda.aircraft.jsbsim_model import params_from_config
-from msda.config import check
-from msda.flight.autopilot import SYSTEM_NAME, authority, write_autopilot
-from msda.flight.case import open_case
+from conftest import open_study_case
 from msda.flight.metrics import flight_metrics
 from msda.flight.simulate import Departure, Gains, load_fdm
-from msda.flight.trim import climbing_turn, trim, write_trim
 from msda.flight.tuning import limit_cycle, tune_case
 
 
 @pytest.fixture(scope="module")
-def baseline(base_config, baseline_model, tmp_path_factory):
-    """The baseline aircraft folder, with the autopilot, and its trim, written as the
-    aircraft rule writes them."""
-    propulsion, limits = params_from_config(base_config["aircraft"])
-    root = write_airframe(baseline_model, base_config, tmp_path_factory.mktemp("jsbsim"),
-                          "baseline", propulsion=propulsion, limits=limits,
-                          extra_systems=(SYSTEM_NAME,))
-    folder = root / "aircraft" / "baseline"
-    write_autopilot(folder / "Systems", authority(limits))
-    s = base_config["scenario"]
-    start = trim(load_fdm(root, "baseline", base_config["flight"]["dt_s"]),
-                 climbing_turn(s["altitude_ft"], s["airspeed_kcas"], s["bank_deg"], s["throttle"]),
-                 propulsion=propulsion)
-    trim_path = write_trim(start, root / "baseline.trim.json")
-    return folder, trim_path, check(base_config)
-
-
-def _case(base_config, baseline, state_name):
-    folder, trim_path, study = baseline
-    state = {"name": state_name, "spec": base_config["states"][state_name],
-             "failure_sets": [sorted(s) for s in study.state_failure_sets[state_name]]}
-    return open_case(folder, trim_path, state, base_config["scenario"], base_config["flight"])
-
-
-@pytest.fixture(scope="module")
 def nominal(base_config, baseline):
-    case = _case(base_config, baseline, "N")
+    case = open_study_case(base_config, baseline, "N")
     tuned = tune_case(case.simulator, case.state, case.setpoints, base_config["tuning"])
     return case, {loop: t.gains for loop, t in tuned.items() if t.effector}, tuned
 
@@ -81,7 +51,7 @@ def test_a_flight_is_reproducible_to_the_bit(nominal, base_config):
 
 def test_engine_out_is_reproducible_and_yaws_left(base_config, baseline, nominal):
     _, gains, _ = nominal
-    case = _case(base_config, baseline, "S1")
+    case = open_study_case(base_config, baseline, "S1")
     a, b = _fly(case, gains), _fly(case, gains)
     np.testing.assert_array_equal(a.history["phi_deg"], b.history["phi_deg"])
     h = a.history
@@ -92,7 +62,7 @@ def test_engine_out_is_reproducible_and_yaws_left(base_config, baseline, nominal
 
 def test_forced_departure_is_a_result_with_finite_metrics(base_config, baseline, nominal):
     _, gains, _ = nominal
-    case = _case(base_config, baseline, "N")
+    case = open_study_case(base_config, baseline, "N")
     case.simulator.departure = Departure(max_abs_alpha_deg=30.0, max_abs_beta_deg=30.0,
                                          max_abs_rate_deg_s=120.0, min_agl_ft=4990.0)
     bad = {**gains, "bank": Gains(kp=-gains["bank"].kp * 20)}  # positive feedback on bank

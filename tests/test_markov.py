@@ -4,7 +4,9 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 
+from conftest import CONFIG_DIR
 from msda.config import check
 from msda.reliability.markov import (
     failure_sets,
@@ -14,18 +16,12 @@ from msda.reliability.markov import (
     state_probabilities,
 )
 
-DURATIONS_H = (8.0, 20000.0, 43800.0)
-# The paper's Table 5 in percent; None stands for "<0.001%".
-TABLE5 = {
-    "N": ("99.9", "67.0", "41.6"),
-    "S1": ("0.01", "25.3", "42.3"),
-    "S2": (None, "2.7", "3.8"),
-    "S3": (None, "2.7", "3.8"),
-    "S4": (None, "1.0", "3.9"),
-    "S5": (None, "1.0", "3.9"),
-    "S6": (None, "0.1", "0.35"),
-    "S7": (None, "0.04", "0.35"),
-}
+# The paper's Table 5 in percent as printed (config ``published``); None stands for "<0.001%".
+_PUBLISHED = dict(yaml.safe_load((CONFIG_DIR / "config.yaml").read_text())["published"][
+    "state_probabilities_percent"])
+DURATIONS_H = tuple(_PUBLISHED.pop("durations_h"))
+TABLE5 = {state: tuple(None if v.startswith("<") else v for v in printed)
+          for state, printed in _PUBLISHED.items()}
 
 
 @pytest.fixture(scope="module")

@@ -2,6 +2,9 @@
 delete nothing, and the Markov rule writes the table the Python API computes."""
 
 import re
+import shutil
+import subprocess
+import sys
 
 import pandas as pd
 import pytest
@@ -20,7 +23,11 @@ def test_dry_run_lists_the_jobs(tmp_path):
     assert run.returncode == 0, run.stderr
     out = run.stdout + run.stderr
     for rule, count in (("markov", 1), ("aero", 23), ("aero_table", 1), ("drag_polar_figure", 1),
-                        ("aircraft", 23), ("tune", 184), ("fly", 184)):
+                        ("aircraft", 23), ("tune", 184), ("fly", 184), ("performance", 1),
+                        ("expected", 1), ("sensitivities", 1), ("reachability", 1),
+                        ("bank_ps_figure", 1), ("sensitivity_figures", 1),
+                        ("worst_cases_figure", 1), ("state_probability_figure", 1),
+                        ("summary", 1), ("manifest", 1)):
         assert re.search(rf"^{rule}\s+{count}$", out, re.MULTILINE), (rule, out)
 
 
@@ -113,3 +120,48 @@ def test_one_case_flies_through_the_workflow(tmp_path):
     assert again.returncode == 0, again.stderr
     assert "rule fly" in again.stdout + again.stderr and "rule tune" not in again.stdout + again.stderr
     pd.testing.assert_frame_equal(pd.read_parquet(work / target), before)
+
+
+def small_config(work):
+    """The CI config: one design variable perturbed (3 geometries, 24 cases) and a short
+    refinement search; everything else as the study's."""
+    path = work / "config" / "config.yaml"
+    config = yaml.safe_load(path.read_text())
+    config["perturbed_variables"] = ["wing_span"]
+    config["tuning"]["refine"].update(starts=2, max_iterations=4)
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    return config
+
+
+@pytest.mark.slow
+def test_the_whole_study_on_a_small_config_and_its_report(tmp_path):
+    """Every rule from an empty results/ to the manifest, then the HTML report, on the CI
+    config; the copied folder verifies against its manifest."""
+    work = copy_workflow(tmp_path)
+    small_config(work)
+    run = snakemake(work, "-c2", timeout=1200)
+    assert run.returncode == 0, run.stderr[-3000:]
+    results = work / "results"
+    performance = pd.read_parquet(results / "performance.parquet")
+    assert len(performance) == 24 and performance[["ps_fpm", "phi_dev_deg"]].notna().all().all()
+    expected = pd.read_parquet(results / "expected.parquet")
+    assert set(expected["geometry"]) == {"baseline", "wing_span_low", "wing_span_high"}
+    sensitivities = pd.read_parquet(results / "sensitivities.parquet")
+    assert set(sensitivities["variable"]) == {"wing_span", "rudder_rate", "aileron_rate",
+                                              "engine_rate"}
+    reach = pd.read_parquet(results / "reachability.parquet")
+    assert len(reach) == 24 and (reach["n"] == 12).all()
+    for name in ("bank_vs_ps", "sensitivity_eg_ps", "sensitivity_eg_phi_dev", "sensitivity_ea",
+                 "worst_cases", "state_probabilities"):
+        for suffix in (".png", ".pdf"):
+            assert (results / "figures" / f"{name}{suffix}").stat().st_size > 5_000, name
+    summary = (results / "summary.md").read_text()
+    assert "## Safe cases per state" in summary and "Table 5" in summary
+    report = snakemake(work, "--report", "results/report.html", timeout=600)
+    assert report.returncode == 0, report.stderr[-3000:]
+    assert (results / "report.html").stat().st_size > 100_000
+    copy = tmp_path / "colleague" / "results"
+    shutil.copytree(results, copy)
+    verified = subprocess.run([sys.executable, "-m", "msda.cli", "verify", str(copy)],
+                              capture_output=True, text=True)
+    assert verified.returncode == 0 and "matches its manifest" in verified.stdout, verified.stdout

@@ -3,6 +3,10 @@
 ``msda markov [--config PATH]`` prints the state-probability table of the configured
 components, states and mission durations.
 
+``msda verify RESULTS`` checks a results folder (a copy, anywhere) against its
+``manifest.json`` and names every file that changed, is missing or is not listed; exit
+status 1 if any changed or is missing.
+
 ``msda vlm FILE.avl --alpha DEG [--beta DEG] [--mach M] [--core K]`` solves an AVL geometry
 file with the vortex lattice and prints one JSON object in AVL's names, axes and signs:
 totals, stability derivatives per radian, neutral point, and under ``controls`` each
@@ -56,6 +60,22 @@ def _vlm(args: argparse.Namespace) -> int:
     return 0
 
 
+def _verify(args: argparse.Namespace) -> int:
+    from msda.report.manifest import verify
+
+    try:
+        found = verify(args.results)
+    except FileNotFoundError as e:
+        print(f"msda: {e}", file=sys.stderr)
+        return 2
+    for kind in ("changed", "missing", "unlisted"):
+        for path in found[kind]:
+            print(f"{kind}: {path}")
+    bad = found["changed"] or found["missing"]
+    print(f"{args.results}: " + ("does NOT match its manifest" if bad else "matches its manifest"))
+    return 1 if bad else 0
+
+
 def _percent(p: float) -> str:
     """A probability as a percentage with four significant figures."""
     return f"{100.0 * p:.4g}%"
@@ -80,6 +100,9 @@ def main(argv: list[str] | None = None) -> int:
         help="AVL's vortex core factor VRCORE between components (default 0.25, AVL's)",
     )
     vlm.set_defaults(run=_vlm)
+    check = commands.add_parser("verify", help="check a results folder against its manifest")
+    check.add_argument("results", help="results folder holding manifest.json")
+    check.set_defaults(run=_verify)
     args = parser.parse_args(argv)
     try:
         return args.run(args)

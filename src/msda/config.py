@@ -120,13 +120,16 @@ def check(config: dict) -> Study:
     ConfigError
         Naming the offending field and value.
     """
-    design_values = _check_design_variables(config["design_variables"])
+    design_values = _check_design_variables(config["design_variables"],
+                                            config["perturbed_variables"])
     components = tuple(config["components"])
     _check_effectors(config["effectors"], components)
     state_failure_sets = _check_states(config["states"], config["effectors"], components)
     _check_scenario(config["scenario"])
     _check_rate_factors(config["rate_perturbation_factors"])
     _check_relays(config["states"], config["tuning"]["relay"])
+    _check_refine(config["tuning"]["refine"], config["flight"]["record_hz"])
+    _check_report(config["report"], config["mission_durations_h"])
     return Study(
         geometry_ids=tuple(design_values),
         state_ids=tuple(config["states"]),
@@ -136,13 +139,16 @@ def check(config: dict) -> Study:
     )
 
 
-def _check_design_variables(variables: dict) -> dict[str, dict[str, float]]:
+def _check_design_variables(variables: dict, perturbed: list | None) -> dict[str, dict[str, float]]:
     unknown = sorted(set(variables) - set(DESIGN_VARIABLES))
     if unknown:
         raise ConfigError(
             f"design_variables.{unknown[0]}: unknown design variable; "
             f"known: {', '.join(DESIGN_VARIABLES)}"
         )
+    missing = [v for v in (perturbed or []) if v not in variables]
+    if missing:
+        raise ConfigError(f"perturbed_variables: {missing} not in design_variables")
     for name, levels in variables.items():
         low, base, high = levels["low"], levels["baseline"], levels["high"]
         if not low < base < high:
@@ -158,6 +164,8 @@ def _check_design_variables(variables: dict) -> dict[str, dict[str, float]]:
     baseline = {name: float(levels["baseline"]) for name, levels in variables.items()}
     points = {BASELINE: baseline}
     for name, levels in variables.items():
+        if perturbed is not None and name not in perturbed:
+            continue
         for level in ("low", "high"):
             points[f"{name}_{level}"] = {**baseline, name: float(levels[level])}
     return points
@@ -273,3 +281,30 @@ def _check_relays(states: dict, relay: dict) -> None:
                     f"tuning.relay.{loop}.amplitude: no amplitude for effector {effector!r}, "
                     f"which states.{state}.{key} uses"
                 )
+
+
+def _check_refine(refine: dict, record_hz: float) -> None:
+    """The identity filter must lie inside the lead-lag box (it is the Ziegler-Nichols
+    point), and the search step must divide the record interval as the study's does."""
+    ll = refine["lead_lag"]
+    if not ll["min"] < 1.0 < ll["max"]:
+        raise ConfigError(
+            f"tuning.refine.lead_lag: must satisfy min < 1 < max (1 is the identity filter), "
+            f"got {ll}"
+        )
+    steps = 1.0 / (refine["dt_s"] * record_hz)
+    if abs(steps - round(steps)) > 1e-6:
+        raise ConfigError(
+            f"tuning.refine.dt_s: must divide the record interval 1/flight.record_hz "
+            f"({1.0 / record_hz:g} s), got {refine['dt_s']}"
+        )
+
+
+def _check_report(report: dict, durations_h: list) -> None:
+    for metric, drawn in report["sensitivity_durations_h"].items():
+        unknown = [t for t in drawn if t not in durations_h]
+        if unknown:
+            raise ConfigError(
+                f"report.sensitivity_durations_h.{metric}: {unknown} not in mission_durations_h "
+                f"{durations_h}"
+            )

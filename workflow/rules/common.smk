@@ -4,6 +4,9 @@ import msda.config
 STUDY = msda.config.check(config)
 GEOMETRIES = STUDY.geometry_ids
 STATES = STUDY.state_ids
+BASELINE = msda.config.BASELINE
+#: The design variables that have low and high geometries (config ``perturbed_variables``).
+PERTURBED_VARIABLES = [v for v in config["design_variables"] if f"{v}_low" in GEOMETRIES]
 
 
 wildcard_constraints:
@@ -25,6 +28,35 @@ def state_spec(wildcards):
     }
 
 
+def warm_start_gains(wildcards):
+    """The baseline geometry's gains for the job's state, where the refinement starts from
+    them too (``tuning.refine.warm_start``); none for the baseline itself."""
+    if wildcards.geometry == BASELINE or not config["tuning"]["refine"]["warm_start"]:
+        return {}
+    return {"warm": f"results/gains/{BASELINE}/{wildcards.state}.parquet"}
+
+
 FLIGHT_SUMMARIES = expand(
     "results/flights/{geometry}/{state}.summary.parquet", geometry=GEOMETRIES, state=STATES
 )
+
+#: The expected values whose sensitivities are drawn, each with its durations (config).
+SENSITIVITY_DURATIONS = config["report"]["sensitivity_durations_h"]
+SENSITIVITY_METRICS = tuple(SENSITIVITY_DURATIONS)
+
+#: Everything the study produces, which the manifest covers and `rule all` asks for.
+FINAL_OUTPUTS = [
+    "results/markov/state_probabilities.parquet",
+    "results/aero/derivatives.parquet",
+    "results/figures/drag_polar.png",
+    *FLIGHT_SUMMARIES,
+    "results/performance.parquet",
+    "results/expected.parquet",
+    "results/sensitivities.parquet",
+    "results/reachability.parquet",
+    "results/figures/bank_vs_ps.png",
+    *expand("results/figures/sensitivity_{metric}.png", metric=SENSITIVITY_METRICS),
+    "results/figures/worst_cases.png",
+    "results/figures/state_probabilities.png",
+    "results/summary.md",
+]

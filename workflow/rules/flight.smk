@@ -1,5 +1,6 @@
-# Flight stage: per geometry the JSBSim aircraft and its trimmed start; per (geometry,
-# state) the Ziegler-Nichols gains and the scenario flight.
+# Flight stage: per geometry the JSBSim aircraft, its trimmed start and its linearization
+# there; per (geometry, state) the gains (Ziegler-Nichols, refined where they miss their
+# tolerance) and the scenario flight; the reachability of every (geometry, state).
 
 
 rule aircraft:
@@ -11,6 +12,7 @@ rule aircraft:
     output:
         aircraft=directory("results/aircraft/{geometry}"),
         trim="results/trim/{geometry}.json",
+        linear="results/linear/{geometry}.parquet",
     params:
         design=design_point,
         aircraft=config["aircraft"],
@@ -26,12 +28,14 @@ rule aircraft:
 
 rule tune:
     input:
+        unpack(warm_start_gains),
         aircraft="results/aircraft/{geometry}",
         trim="results/trim/{geometry}.json",
     output:
         "results/gains/{geometry}/{state}.parquet",
     params:
         state=state_spec,
+        aircraft=config["aircraft"],
         scenario=config["scenario"],
         flight=config["flight"],
         tuning=config["tuning"],
@@ -62,3 +66,27 @@ rule fly:
         "results/benchmarks/fly/{geometry}/{state}.tsv"
     script:
         "../scripts/fly.py"
+
+
+rule reachability:
+    input:
+        linear=expand("results/linear/{geometry}.parquet", geometry=GEOMETRIES),
+        trims=expand("results/trim/{geometry}.json", geometry=GEOMETRIES),
+    output:
+        report(
+            "results/reachability.parquet",
+            caption="../report/reachability.rst",
+            category="Tables",
+        ),
+    params:
+        geometries=GEOMETRIES,
+        states={s: sorted(STUDY.state_failure_sets[s][0]) for s in STATES},
+        effectors=config["effectors"],
+        aircraft=config["aircraft"],
+        reachability=config["reachability"],
+    log:
+        "results/logs/reachability.log",
+    benchmark:
+        "results/benchmarks/reachability.tsv"
+    script:
+        "../scripts/reachability.py"

@@ -1,4 +1,5 @@
-# Reliability stage: state probabilities of the Markov failure model.
+# Reliability stage: state probabilities of the Markov failure model; the performance
+# table, the expected values over the states and their sensitivities.
 
 
 rule markov:
@@ -15,3 +16,64 @@ rule markov:
         "results/benchmarks/markov.tsv"
     script:
         "../scripts/markov.py"
+
+
+rule performance:
+    input:
+        FLIGHT_SUMMARIES,
+    output:
+        report(
+            "results/performance.parquet",
+            caption="../report/performance.rst",
+            category="Tables",
+        ),
+    params:
+        geometries=GEOMETRIES,
+        states=STATES,
+    log:
+        "results/logs/performance.log",
+    benchmark:
+        "results/benchmarks/performance.tsv"
+    script:
+        "../scripts/performance.py"
+
+
+rule expected:
+    input:
+        performance="results/performance.parquet",
+        probabilities="results/markov/state_probabilities.parquet",
+    output:
+        report(
+            "results/expected.parquet",
+            caption="../report/expected.rst",
+            category="Tables",
+        ),
+    params:
+        baseline=BASELINE,
+    log:
+        "results/logs/expected.log",
+    benchmark:
+        "results/benchmarks/expected.tsv"
+    script:
+        "../scripts/expected.py"
+
+
+rule sensitivities:
+    input:
+        "results/expected.parquet",
+    output:
+        report(
+            "results/sensitivities.parquet",
+            caption="../report/sensitivities.rst",
+            category="Tables",
+        ),
+    params:
+        baseline=BASELINE,
+        design_variables={v: config["design_variables"][v] for v in PERTURBED_VARIABLES},
+        failure_rates={c: v["failure_rate_per_h"] for c, v in config["components"].items()},
+    log:
+        "results/logs/sensitivities.log",
+    benchmark:
+        "results/benchmarks/sensitivities.tsv"
+    script:
+        "../scripts/sensitivities.py"

@@ -8,8 +8,10 @@ import pandas as pd
 from msda.aircraft.geometry import build
 from msda.aircraft.jsbsim_model import params_from_config, positions, write_aircraft
 from msda.flight.autopilot import SYSTEM_NAME, authority, write_autopilot
+from msda.flight.linearize import linear_table, linearize
 from msda.flight.simulate import load_fdm
 from msda.flight.trim import climbing_turn, trim, write_trim
+from msda.tables import write_table
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, filemode="w")
 p = snakemake.params
@@ -37,3 +39,5 @@ logging.info("%s trim: converged %s, alpha %.3f deg, gamma %.3f deg, climb %.0f 
 if not start.converged:
     logging.warning("%s: the climbing-turn trim did not converge; flights start from its best point",
                     name)
+write_table(linear_table(linearize(fdm, start)), snakemake.output.linear,
+            {"geometry": name, "trim_converged": start.converged})

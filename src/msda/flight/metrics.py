@@ -89,15 +89,38 @@ def flight_metrics(
     return metrics
 
 
-def bank_cost(history: dict[str, np.ndarray], bank_set_deg: float, duration_s: float) -> float:
-    """METHOD.md §4's J: the mean squared bank error over the run, ``sum (phi - phi_set)^2 /
-    (t/dt)`` (deg²).
+def tracking_cost(history: dict[str, np.ndarray], column: str, setpoint: float,
+                  duration_s: float, worst_error: float) -> float:
+    """Mean squared error of ``column`` about ``setpoint`` over the run, ``sum e^2 / (t/dt)``.
 
-    A run that departed before ``duration_s`` is charged the worst bank error there is,
-    180 deg, for every sample it did not fly, so departing never looks cheaper than flying.
+    A run that ended before ``duration_s`` (departed, or stopped early) is charged
+    ``worst_error`` for every sample it did not fly, so ending early never looks cheaper
+    than flying.
     """
     t = np.asarray(history["t_s"], float)
-    squared = (np.asarray(history["phi_deg"], float) - bank_set_deg) ** 2
+    squared = (np.asarray(history[column], float) - setpoint) ** 2
     dt = t[1] - t[0]
     missing = max(0, int(round((duration_s - t[-1]) / dt)))
-    return float((squared.sum() + missing * 180.0**2) / (squared.size + missing))
+    return float((squared.sum() + missing * worst_error**2) / (squared.size + missing))
+
+
+#: The worst bank error there is (deg), charged for every sample a run did not fly.
+WORST_BANK_ERROR_DEG = 180.0
+
+
+def bank_cost(history: dict[str, np.ndarray], bank_set_deg: float, duration_s: float) -> float:
+    """METHOD.md §4's J: the mean squared bank error over the run (deg²), a run that
+    ended early charged 180 deg for every sample it did not fly (`tracking_cost`)."""
+    return tracking_cost(history, "phi_deg", bank_set_deg, duration_s, WORST_BANK_ERROR_DEG)
+
+
+def window_rms(history: dict[str, np.ndarray], column: str, setpoint: float,
+               window_s: tuple[float, float]) -> float:
+    """RMS error of ``column`` about ``setpoint`` over the metric window, in the column's
+    unit; a run that ended before the window is charged over its last window-length, as
+    `flight_metrics` does."""
+    t = np.asarray(history["t_s"], float)
+    departed = t[-1] < window_s[1] - 1e-9
+    mask = _window(t, *window_s, departed)
+    error = np.asarray(history[column], float)[mask] - setpoint
+    return float(np.sqrt(np.mean(error**2)))

@@ -14,6 +14,7 @@ returned with its reason, never an exception.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,8 +48,8 @@ RECORD = {
     "thrust_right_lbs": ("propulsion/engine[1]/thrust-lbs", 1.0),
     "h_agl_ft": ("position/h-agl-ft", 1.0),
 }
-_COLUMNS = tuple(RECORD)
-_INDEX = {c: i for i, c in enumerate(_COLUMNS)}
+#: Column of each recorded quantity in the rows a ``stop_when`` hook sees.
+COLUMN_INDEX = {c: i for i, c in enumerate(RECORD)}
 
 
 @dataclass(frozen=True)
@@ -87,26 +88,34 @@ class Departure:
 
     def reason(self, row: np.ndarray) -> str:
         """Why the recorded ``row`` is a departure, or ``""``."""
-        if not np.all(np.isfinite(row)):
+        # scalar tests on a list: called at every record, numpy's per-call cost would
+        # be a tenth of the flight
+        v = row.tolist()
+        if not math.isfinite(sum(v)):  # a NaN or an infinity anywhere makes the sum so
             return "non-finite state"
-        if row[_INDEX["h_agl_ft"]] < self.min_agl_ft:
+        if v[_AGL] < self.min_agl_ft:
             return "ground contact"
-        if abs(row[_INDEX["alpha_deg"]]) > self.max_abs_alpha_deg:
+        if abs(v[_ALPHA]) > self.max_abs_alpha_deg:
             return f"angle of attack beyond {self.max_abs_alpha_deg:g} deg"
-        if abs(row[_INDEX["beta_deg"]]) > self.max_abs_beta_deg:
+        if abs(v[_BETA]) > self.max_abs_beta_deg:
             return f"sideslip beyond {self.max_abs_beta_deg:g} deg"
-        rates = row[[_INDEX["p_deg_s"], _INDEX["q_deg_s"], _INDEX["r_deg_s"]]]
-        if np.max(np.abs(rates)) > self.max_abs_rate_deg_s:
+        if max(abs(v[_P]), abs(v[_Q]), abs(v[_R])) > self.max_abs_rate_deg_s:
             return f"body rate beyond {self.max_abs_rate_deg_s:g} deg/s"
         return ""
 
 
+_AGL, _ALPHA, _BETA, _P, _Q, _R = (COLUMN_INDEX[c] for c in (
+    "h_agl_ft", "alpha_deg", "beta_deg", "p_deg_s", "q_deg_s", "r_deg_s"))
+
+
 @dataclass(frozen=True)
 class Flight:
-    """One flown case: the time history (columns of `RECORD`) and its departure reason."""
+    """One flown case: the time history (columns of `RECORD`), its departure reason, and
+    whether a ``stop_when`` hook ended it early (the history then holds what was flown)."""
 
     history: dict[str, np.ndarray]
     departure_reason: str
+    stopped_early: bool = False
 
 
 def _silent_fdm(root: str | Path):
@@ -172,8 +181,12 @@ class Simulator:
             raise ValueError(f"record rate {record_hz} Hz is not a whole number of {dt_s} s steps")
         self.steps_per_record = int(round(steps))
         self.dt_s = dt_s
+        self.record_hz = record_hz
         self.restart = restart
         self.departure = departure
+        #: Flights flown and seconds spent stepping JSBSim in them (benchmarks read these).
+        self.flights = 0
+        self.stepping_s = 0.0
 
     def prepare(self, state: FlightState, gains: dict[str, Gains], setpoints: dict[str, float],
                 engine_failure_time_s: float) -> None:
@@ -196,10 +209,14 @@ class Simulator:
 
     def fly(self, state: FlightState, gains: dict[str, Gains], setpoints: dict[str, float],
             duration_s: float, engine_failure_time_s: float,
-            step_hook: Callable | None = None) -> Flight:
+            step_hook: Callable | None = None,
+            stop_when: Callable[[np.ndarray], bool] | None = None) -> Flight:
         """Fly one case from the trimmed start.
 
         ``step_hook(fdm)``, if given, runs before every step (the relay experiment uses it).
+        ``stop_when(row)``, if given, sees every recorded row (columns in `COLUMN_INDEX`
+        order, scaled) and ends the flight when it returns True: the gain optimizer stops a
+        candidate that is already worse than the best one.
         """
         self.prepare(state, gains, setpoints, engine_failure_time_s)
         fdm = self.fdm
@@ -208,20 +225,27 @@ class Simulator:
         n_records = int(round(duration_s / (self.dt_s * self.steps_per_record))) + 1
         out = np.empty((n_records, len(props)))
         reason = ""
+        stopped = False
         k = 0
         out[0] = [fdm[p] for p in props]
         out[0] *= scale
+        self.flights += 1
         for k in range(1, n_records):
+            started = time.perf_counter()
             for _ in range(self.steps_per_record):
                 if step_hook is not None:
                     step_hook(fdm)
                 fdm.run()
+            self.stepping_s += time.perf_counter() - started
             out[k] = [fdm[p] for p in props]
             out[k] *= scale
             reason = self.departure.reason(out[k])
             if reason:
                 break
+            if stop_when is not None and stop_when(out[k]):
+                stopped = True
+                break
         # a departed row may hold NaNs: the history keeps only what was flown before it
         last = k if reason else k + 1
-        history = {c: out[:max(last, 1), i].copy() for c, i in _INDEX.items()}
-        return Flight(history, reason)
+        history = {c: out[:max(last, 1), i].copy() for c, i in COLUMN_INDEX.items()}
+        return Flight(history, reason, stopped)

@@ -410,11 +410,14 @@ def spin_up(fdm, settings: TrimSettings, propulsion: PropulsionParams, blade_deg
     tol = settings.spin_up_rpm_tolerance
     with frozen(fdm):
         last = None
+        # plain floats: this loop runs at every restart, hundreds of times per tune job
+        rpm_props = [f"propulsion/engine[{i}]/propeller-rpm" for i in ENGINES]
         for k in range(steps):
             fdm.run()
-            rpm = np.array([fdm[f"propulsion/engine[{i}]/propeller-rpm"] for i in ENGINES])
-            near = manual or np.all(np.abs(rpm - propulsion.governed_rpm) < tol)
-            if k > 120 and near and last is not None and np.all(np.abs(rpm - last) < 1e-2 * tol):
+            rpm = [fdm[p] for p in rpm_props]
+            near = manual or all(abs(r - propulsion.governed_rpm) < tol for r in rpm)
+            if k > 120 and near and last is not None and all(
+                    abs(r - q) < 1e-2 * tol for r, q in zip(rpm, last)):
                 break
             last = rpm
         else:

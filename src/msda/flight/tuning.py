@@ -32,12 +32,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from msda.flight.autopilot import MEASURED, loop_property
-from msda.flight.metrics import bank_cost
+from msda.flight.autopilot import GAIN_NAMES, MEASURED, loop_property
 from msda.flight.simulate import Gains, Simulator
 from msda.flight.states import FlightState
 
 TUNING_ORDER = ("bank", "yaw", "airspeed")
+#: The recorded column (`msda.flight.simulate.RECORD`) each loop measures.
+LOOP_COLUMN = {"airspeed": "vc_kts", "bank": "phi_deg", "yaw": "beta_deg"}
 #: d(error)/d(output) sign of each (loop, effector) pair in AVL's conventions: a positive
 #: output must reduce a positive error. Elevator trailing edge down pitches down and speeds
 #: up; a right-aileron-down deflection rolls left; rudder trailing edge to port yaws right,
@@ -141,8 +142,7 @@ def relay_experiment(sim: Simulator, state: FlightState, loop: str, closed: dict
             notes.append(f"sign {sign:+.0f}: departed ({flight.departure_reason})")
             continue
         settle = h["t_s"] >= relay_cfg["settle_s"]
-        measured = _measured_column(loop)
-        error = setpoints[loop] - h[measured][settle]
+        error = setpoints[loop] - h[LOOP_COLUMN[loop]][settle]
         cycle = limit_cycle(h["t_s"][settle], error, tuning["relay_min_cycles"])
         if cycle is None:
             notes.append(f"sign {sign:+.0f}: no sustained oscillation")
@@ -163,10 +163,6 @@ class _RelayOn:
     def __call__(self, fdm) -> None:
         fdm[self.flag] = 1.0
         self.relay(fdm)
-
-
-def _measured_column(loop: str) -> str:
-    return {"airspeed": "vc_kts", "bank": "phi_deg", "yaw": "beta_deg"}[loop]
 
 
 def ziegler_nichols(result: RelayResult, rule: str) -> Gains:
@@ -199,42 +195,10 @@ def tune_case(sim: Simulator, state: FlightState, setpoints: dict[str, float],
     return tuned
 
 
-def scenario_cost(sim: Simulator, state: FlightState, gains: dict[str, Gains],
-                  setpoints: dict[str, float], duration_s: float, failure_time_s: float) -> float:
-    """J of METHOD.md §4 for the scenario flown with ``gains``."""
-    flight = sim.fly(state, gains, setpoints, duration_s, failure_time_s)
-    return bank_cost(flight.history, setpoints["bank"], duration_s)
-
-
-GAIN_COLUMNS = ("kp", "ki", "kd", "c1", "c2", "c3", "c4")
-
-
-def gains_rows(tuned: dict[str, TunedLoop], j_zn: float) -> list[dict]:
-    """One row per loop for the gains table (``loop`` = airspeed, bank, yaw)."""
-    rows = []
-    for loop in ("airspeed", "bank", "yaw"):
-        t = tuned[loop]
-        r = t.relay
-        rows.append({
-            "loop": loop,
-            "effector": t.effector or "none",
-            **t.gains.as_dict(),
-            "tuned": t.relay is not None and t.relay.oscillated,
-            "method": t.method,
-            "ultimate_gain": r.ultimate_gain if r else 0.0,
-            "ultimate_period_s": r.ultimate_period_s if r else 0.0,
-            "relay_sign": r.sign if r else 0.0,
-            "limit_cycle_amplitude": r.amplitude if r else 0.0,
-            "j_zn": j_zn,
-            "j_opt": j_zn,
-        })
-    return rows
-
-
 def gains_from_rows(rows) -> dict[str, Gains]:
     """The controller of every loop that has an effector, from gains-table rows."""
     return {
-        row["loop"]: Gains(**{c: float(row[c]) for c in GAIN_COLUMNS})
+        row["loop"]: Gains(**{c: float(row[c]) for c in GAIN_NAMES})
         for row in rows
         if row["effector"] != "none"
     }

@@ -55,3 +55,75 @@ def expected_availability(p: Mapping[str, float], safe: Mapping[str, bool]) -> f
     """
     states = _aligned(p, safe, "safety flag")
     return float(sum(p[s] for s in states if bool(safe[s])))
+
+
+#: The expected values in the expected table: (column, performance column or None for E_A).
+EXPECTED_COLUMNS = {"eg_ps_fpm": "ps_fpm", "eg_phi_dev_deg": "phi_dev_deg", "ea": None}
+
+
+def expected_table(performance, probabilities, baseline: str):
+    """E_G(Ps), E_G(phi_dev) and E_A of every geometry at every mission duration.
+
+    Parameters
+    ----------
+    performance : pandas.DataFrame
+        One row per (geometry, state): ``geometry, state, ps_fpm, phi_dev_deg, safe``.
+    probabilities : pandas.DataFrame
+        The Markov stage's ``state, duration_h, perturbed, rate_factor, p``.
+    baseline : str
+        The baseline geometry's id: it is also weighted with every perturbed failure rate,
+        for the rate sensitivities.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``geometry, perturbed, rate_factor, duration_h, eg_ps_fpm, eg_phi_dev_deg, ea``;
+        ``perturbed = none`` (rate factor 1) for every geometry, and each component's rate
+        scaled by each factor for the baseline.
+    """
+    import pandas as pd
+
+    rows = []
+    weightings = probabilities.groupby(["perturbed", "rate_factor", "duration_h"], sort=False)
+    for geometry, cases in performance.groupby("geometry", sort=False):
+        by_state = cases.set_index("state")
+        for (perturbed, factor, duration), p in weightings:
+            if perturbed != "none" and geometry != baseline:
+                continue
+            p_state = dict(zip(p["state"], p["p"]))
+            row = {"geometry": geometry, "perturbed": perturbed, "rate_factor": float(factor),
+                   "duration_h": float(duration)}
+            for column, metric in EXPECTED_COLUMNS.items():
+                row[column] = (expected_availability(p_state, by_state["safe"].to_dict())
+                               if metric is None
+                               else expected_performance(p_state, by_state[metric].to_dict()))
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+#: The performance table's columns, in order (the angle and deflection ranges follow).
+PERFORMANCE_COLUMNS = ("geometry", "state", "ps_fpm", "phi_dev_deg", "phi_dev_max_deg",
+                       "bank_mean_deg", "safe", "departed", "reason")
+
+
+def performance_table(summaries, geometries, states):
+    """One row per (geometry, state) from the flights' one-row summaries, in study order.
+
+    Raises
+    ------
+    ValueError
+        Naming any (geometry, state) missing or repeated.
+    """
+    import pandas as pd
+
+    table = pd.concat(summaries, ignore_index=True)
+    keys = list(zip(table["geometry"], table["state"]))
+    expected = [(g, s) for g in geometries for s in states]
+    if sorted(keys) != sorted(expected):
+        missing = sorted(set(expected) - set(keys))
+        extra = sorted(k for k in set(keys) if keys.count(k) > 1 or k not in expected)
+        raise ValueError(f"flight summaries: missing {missing}, repeated or unknown {extra}")
+    order = {k: i for i, k in enumerate(expected)}
+    table = table.iloc[sorted(range(len(keys)), key=lambda i: order[keys[i]])]
+    ranges = [c for c in table.columns if c.endswith(("_min_deg", "_max_deg")) and c != "phi_dev_max_deg"]
+    return table[[*PERFORMANCE_COLUMNS, *ranges]].reset_index(drop=True)

@@ -48,3 +48,123 @@ def drag_polar_figure(polar, derivatives, published_cd0: float):
     ax_p.grid(alpha=0.3)
     ax_p.legend(loc="lower right", fontsize=8)
     return fig
+
+
+def save(fig, png_path) -> None:
+    """Write ``fig`` as the PNG at ``png_path`` and as a PDF beside it."""
+    from pathlib import Path
+
+    png = Path(png_path)
+    fig.savefig(png, dpi=150)
+    fig.savefig(png.with_suffix(".pdf"))
+    plt.close(fig)
+
+
+def bank_versus_ps_figure(performance, baseline: str, min_ps_fpm: float,
+                          max_phi_dev_deg: float, bank_set_deg: float):
+    """Mean bank angle against Ps, one panel per state, every geometry a point (the paper's
+    Fig. 10): the safe box drawn, the baseline marked, unsafe points named."""
+    states = list(dict.fromkeys(performance["state"]))
+    cols = 4
+    rows = -(-len(states) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.6 * rows), constrained_layout=True,
+                             squeeze=False)
+    for ax, state in zip(axes.flat, states):
+        cases = performance[performance["state"] == state]
+        safe = cases[cases["safe"]]
+        unsafe = cases[~cases["safe"]]
+        ax.axhspan(bank_set_deg - max_phi_dev_deg, bank_set_deg + max_phi_dev_deg,
+                   xmin=0, xmax=1, color="C2", alpha=0.08)
+        ax.axvline(min_ps_fpm, color="C2", lw=1, ls="--")
+        ax.scatter(safe["ps_fpm"], safe["bank_mean_deg"], s=16, color="C0", label="safe")
+        ax.scatter(unsafe["ps_fpm"], unsafe["bank_mean_deg"], s=22, color="C3", marker="x",
+                   label="unsafe")
+        base = cases[cases["geometry"] == baseline]
+        ax.scatter(base["ps_fpm"], base["bank_mean_deg"], s=90, facecolors="none",
+                   edgecolors="k", label="baseline")
+        for row in unsafe.itertuples():
+            ax.annotate(row.geometry, (row.ps_fpm, row.bank_mean_deg), fontsize=6,
+                        textcoords="offset points", xytext=(3, 2), color="C3")
+        ax.set_title(f"{state}: {len(safe)} of {len(cases)} safe")
+        ax.set_xlabel("Ps over the window, ft/min")
+        ax.set_ylabel("mean bank, deg")
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(states):]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=7, loc="best")
+    fig.suptitle(f"Mean bank versus Ps; safe: Ps >= {min_ps_fpm:g} ft/min and bank within "
+                 f"{max_phi_dev_deg:g} deg of {bank_set_deg:g} deg (shaded band, dashed line)")
+    return fig
+
+
+def sensitivity_figure(sensitivities, metric: str, durations_h, title: str):
+    """Normalized sensitivities of one expected value, a bar per variable and duration,
+    variables sorted by the largest magnitude at any of the durations (the paper's
+    Figs. 11-13)."""
+    import numpy as np
+
+    table = sensitivities[sensitivities["metric"] == metric]
+    wide = table.pivot(index="variable", columns="duration_h", values="sensitivity_normalized")
+    wide = wide[[d for d in durations_h if d in wide.columns]]
+    order = wide.abs().max(axis=1).fillna(0.0).sort_values().index
+    wide = wide.loc[order]
+    kinds = dict(zip(table["variable"], table["kind"]))
+    fig, ax = plt.subplots(figsize=(8, 0.38 * len(wide) + 1.6), constrained_layout=True)
+    height = 0.8 / len(wide.columns)
+    y = np.arange(len(wide))
+    for k, duration in enumerate(wide.columns):
+        ax.barh(y + (k - (len(wide.columns) - 1) / 2) * height, wide[duration].fillna(0.0),
+                height=height, label=f"{duration:,.0f} h")
+    ax.set_yticks(y)
+    ax.set_yticklabels([f"{v} (rate)" if kinds[v] == "failure_rate" else v for v in wide.index],
+                       fontsize=8)
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("normalized sensitivity (dE/dx) x0/E0")
+    ax.set_title(title)
+    ax.grid(axis="x", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def time_history_figure(histories: dict, bank_set_deg: float):
+    """Bank, Ps and deflections against time of the named flights (label to history)."""
+    import numpy as np
+
+    fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True, constrained_layout=True)
+    for k, (label, h) in enumerate(histories.items()):
+        color = f"C{k % 10}"
+        t = np.asarray(h["t_s"])
+        axes[0].plot(t, h["phi_deg"], color=color, label=label)
+        v = np.asarray(h["vt_kts"]) * 1.6878099
+        energy = np.asarray(h["h_ft"]) + v**2 / (2.0 * 32.174)
+        axes[1].plot(t[1:], np.diff(energy) / np.diff(t) * 60.0, color=color)
+        for column, style in (("aileron_deg", "-"), ("rudder_deg", "--"), ("elevator_deg", ":")):
+            axes[2].plot(t, h[column], color=color, ls=style)
+    axes[0].axhline(bank_set_deg, color="k", lw=0.8)
+    axes[0].set_ylabel("bank, deg")
+    axes[0].legend(fontsize=7, ncol=2)
+    axes[1].set_ylabel("Ps, ft/min")
+    axes[2].set_ylabel("deflection, deg\n(aileron -, rudder --, elevator :)")
+    axes[2].set_xlabel("time, s")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle("The worst case of each state (largest bank deviation)")
+    return fig
+
+
+def state_probability_figure(times_h, probabilities: dict, marked_h):
+    """Each state's probability against mission time (log axes), the study's durations
+    marked."""
+    fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+    for state, p in probabilities.items():
+        ax.loglog(times_h, p, label=state)
+    for t in marked_h:
+        ax.axvline(t, color="0.5", ls=":", lw=1)
+        ax.annotate(f"{t:,.0f} h", (t, 1.0), fontsize=7, rotation=90, va="top", ha="right")
+    ax.set_ylim(1e-12, 1.5)
+    ax.set_xlabel("mission time, h")
+    ax.set_ylabel("state probability")
+    ax.set_title("Markov state probabilities (no repair)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8, ncol=2)
+    return fig

@@ -1,0 +1,102 @@
+"""Tuning speed: all 184 tune jobs under `snakemake -c2`, and where their time goes.
+
+By default runs the workflow in a scratch copy of the repository's Snakefile, workflow/ and
+config/: first everything the tune jobs need (every trim, not timed), then every gains file
+(timed: the tuning wall time, target 240 s). With ``--results DIR`` it
+only reads a finished study's results folder (its wall time is then not known).
+
+From each gains table's metadata (flights flown, seconds stepping JSBSim, seconds inside the
+script) and Snakemake's `benchmark:` files (each job's wall time) it prints evaluations per
+second, evaluations per case, the share of time inside JSBSim, and the rest by cause.
+
+    .venv/bin/python benchmarks/tuning_speed.py [--results results] [--cores 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _snakemake(workdir: Path, *args: str) -> float:
+    """Run snakemake in ``workdir``, its output to ``snakemake.out`` there; wall seconds."""
+    started = time.perf_counter()
+    with (workdir / "snakemake.out").open("a") as out:
+        done = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=workdir,
+                              stdout=out, stderr=subprocess.STDOUT)
+    if done.returncode:
+        sys.exit(f"snakemake {' '.join(args)} failed in {workdir}; see snakemake.out there")
+    return time.perf_counter() - started
+
+
+def run_scratch(cores: int) -> tuple[Path, float]:
+    """Tune every case in a scratch copy; returns its results folder and the tuning wall time."""
+    work = Path(tempfile.mkdtemp(prefix="msda-tuning-"))
+    shutil.copy2(ROOT / "Snakefile", work / "Snakefile")
+    for folder in ("workflow", "config"):
+        shutil.copytree(ROOT / folder, work / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    from msda.config import load
+
+    _, study = load(work / "config" / "config.yaml")
+    geometries, states = study.geometry_ids, study.state_ids
+    setup = _snakemake(work, f"-c{cores}", *(f"results/trim/{g}.json" for g in geometries))
+    print(f"setup (lattice, aircraft, trims; not timed below): {setup:.0f} s")
+    # the gains files as targets: `--until tune` trips Snakemake's "out of jobs ready"
+    # bug (snakemake#823) on the tune jobs that wait for the baseline's warm start
+    gains = [f"results/gains/{g}/{s}.parquet" for g in geometries for s in states]
+    return work / "results", _snakemake(work, f"-c{cores}", *gains)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", type=Path, help="read this finished results folder instead")
+    parser.add_argument("--cores", type=int, default=2)
+    args = parser.parse_args()
+
+    import pandas as pd
+
+    from msda.tables import read_metadata
+
+    results, wall = (args.results, None) if args.results else run_scratch(args.cores)
+    rows = []
+    for path in sorted((results / "gains").glob("*/*.parquet")):
+        meta = read_metadata(path)
+        table = pd.read_parquet(path)
+        bench = results / "benchmarks" / "tune" / path.parent.name / f"{path.stem}.tsv"
+        rows.append({"state": meta["state"], "flights": meta["flights"],
+                     "jsbsim_s": meta["jsbsim_s"], "script_s": meta["script_s"],
+                     "job_s": float(pd.read_csv(bench, sep="\t")["s"].iloc[0]),
+                     "refined_loops": int(table["refined"].sum()),
+                     "searched": bool((table["starts"] > 0).any())})
+    jobs = pd.DataFrame(rows)
+    total = jobs.sum(numeric_only=True)
+    print(f"tune jobs: {len(jobs)}, of which {int(jobs['searched'].sum())} searched and "
+          f"{int((jobs['refined_loops'] > 0).sum())} kept a refined loop")
+    if wall is not None:
+        print(f"tuning wall time, snakemake -c{args.cores}: {wall:.0f} s (target 240 s)")
+    print(f"job time summed: {total['job_s']:.0f} s")
+    print(f"evaluations (flights, relay runs included): {int(total['flights'])}; per case "
+          f"mean {jobs['flights'].mean():.0f}, median {jobs['flights'].median():.0f}, "
+          f"max {jobs['flights'].max():.0f}")
+    print(f"evaluations per second of job time: {total['flights'] / total['job_s']:.1f}")
+    print(f"share of job time inside JSBSim (stepping): {total['jsbsim_s'] / total['job_s']:.0%}")
+    print(f"  in the script outside JSBSim (recording, optimizer, tables): "
+          f"{(total['script_s'] - total['jsbsim_s']) / total['job_s']:.0%}")
+    print(f"  job start-up and imports before the script's first line: "
+          f"{(total['job_s'] - total['script_s']) / total['job_s']:.0%}")
+    by_state = jobs.groupby("state").agg(cases=("flights", "size"), searched=("searched", "sum"),
+                                         flights=("flights", "mean"), job_s=("job_s", "mean"),
+                                         total_s=("job_s", "sum"))
+    print("\nper state (means per case; total_s summed):")
+    print(by_state.round(1).to_string())
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,151 @@
+"""The fan-in: expected values by hand sums, sensitivities against functions with known
+derivatives, reachability on textbook systems, and the manifest's verification."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from msda.flight.reachability import available_inputs, reachability, scaled
+from msda.reliability.expected import expected_table, performance_table
+from msda.reliability.sensitivity import difference, normalized, sensitivity_table
+from msda.report.manifest import verify, write_manifest
+
+
+def _probabilities(rows):
+    return pd.DataFrame(rows, columns=["state", "duration_h", "perturbed", "rate_factor", "p"])
+
+
+def test_expected_values_equal_hand_sums():
+    performance = pd.DataFrame({
+        "geometry": ["g"] * 3,
+        "state": ["N", "S1", "S2"],
+        "ps_fpm": [2000.0, 300.0, -100.0],
+        "phi_dev_deg": [0.1, 2.0, 40.0],
+        "safe": [True, True, False],
+    })
+    p = _probabilities([("N", 8.0, "none", 1.0, 0.7), ("S1", 8.0, "none", 1.0, 0.2),
+                        ("S2", 8.0, "none", 1.0, 0.1)])
+    row = expected_table(performance, p, "g").iloc[0]
+    assert row["eg_ps_fpm"] == pytest.approx(0.7 * 2000 + 0.2 * 300 - 0.1 * 100)
+    assert row["eg_phi_dev_deg"] == pytest.approx(0.7 * 0.1 + 0.2 * 2.0 + 0.1 * 40.0)
+    assert row["ea"] == pytest.approx(0.7 + 0.2)
+
+
+def test_a_nan_in_the_performance_table_is_refused():
+    performance = pd.DataFrame({"geometry": ["g"] * 2, "state": ["N", "S1"],
+                                "ps_fpm": [1.0, math.nan], "phi_dev_deg": [0.0, 0.0],
+                                "safe": [True, False]})
+    p = _probabilities([("N", 8.0, "none", 1.0, 0.5), ("S1", 8.0, "none", 1.0, 0.5)])
+    with pytest.raises(ValueError, match="S1"):
+        expected_table(performance, p, "g")
+
+
+def test_performance_table_names_a_missing_case():
+    summary = pd.DataFrame([{"geometry": "g", "state": "N", "ps_fpm": 1.0, "phi_dev_deg": 0.0,
+                             "phi_dev_max_deg": 0.0, "bank_mean_deg": 30.0, "safe": True,
+                             "departed": False, "reason": ""}])
+    with pytest.raises(ValueError, match=r"\('g', 'S1'\)"):
+        performance_table([summary], ["g"], ["N", "S1"])
+
+
+def test_difference_is_the_secant_slope_at_asymmetric_levels():
+    # for a quadratic the secant slope is exact: (f(b) - f(a)) / (b - a) = a + b for x^2
+    assert difference(0.9**2, 1.3**2, 0.9, 1.3) == pytest.approx(2.2)
+    assert normalized(2.2, 1.0, 1.0) == pytest.approx(2.2)
+    assert math.isnan(normalized(1.0, 1.0, 0.0))
+    with pytest.raises(ValueError):
+        difference(1.0, 2.0, 3.0, 3.0)
+
+
+def test_sensitivity_table_against_known_derivatives():
+    """E linear in a design variable (asymmetric levels) and in a failure rate."""
+    levels = {"low": 49.05, "baseline": 54.0, "high": 59.95, "unit": "ft"}
+
+    def e(x):  # d/dx = 3 at every x
+        return 3.0 * x + 2.0
+
+    rate = 2e-6
+    rows = []
+    for geometry, x in (("baseline", 54.0), ("wing_span_low", 49.05), ("wing_span_high", 59.95)):
+        rows.append({"geometry": geometry, "perturbed": "none", "rate_factor": 1.0,
+                     "duration_h": 8.0, "eg_ps_fpm": e(x), "eg_phi_dev_deg": 1.0, "ea": 0.5})
+    for factor in (0.9, 1.1):  # E = 1 - 1000 * rate, d/d(rate) = -1000
+        rows.append({"geometry": "baseline", "perturbed": "rudder", "rate_factor": factor,
+                     "duration_h": 8.0, "eg_ps_fpm": e(54.0), "eg_phi_dev_deg": 1.0,
+                     "ea": 1.0 - 1000.0 * factor * rate})
+    table = sensitivity_table(pd.DataFrame(rows), {"wing_span": levels}, {"rudder": rate},
+                              "baseline")
+    span = table[(table["variable"] == "wing_span") & (table["metric"] == "eg_ps")].iloc[0]
+    assert span["derivative"] == pytest.approx(3.0)
+    assert span["sensitivity_normalized"] == pytest.approx(3.0 * 54.0 / e(54.0))
+    assert span["unit"] == "ft/min per ft"
+    rudder = table[(table["variable"] == "rudder_rate") & (table["metric"] == "ea")].iloc[0]
+    assert rudder["derivative"] == pytest.approx(-1000.0)
+    assert rudder["x_low"] == pytest.approx(0.9 * rate) and rudder["x_high"] == pytest.approx(1.1 * rate)
+    flat = table[(table["variable"] == "wing_span") & (table["metric"] == "eg_phi_dev")].iloc[0]
+    assert flat["derivative"] == 0.0
+
+
+def test_reachability_of_a_controllable_chain():
+    a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])  # triple integrator
+    b = np.array([[0.0], [0.0], [1.0]])
+    r = reachability(a, b, 1e-9, 1e-6)
+    assert (r.n, r.rank, r.decoupling_zeros) == (3, 3, ()) and r.reachable
+    assert r.pbh_margin > 1e-3
+
+
+def test_reachability_of_an_uncontrollable_pair_finds_its_decoupling_zero():
+    a = np.diag([-1.0, -2.0])  # the input reaches only the first mode
+    b = np.array([[1.0], [0.0]])
+    r = reachability(a, b, 1e-9, 1e-6)
+    assert r.rank == 1 and not r.reachable
+    assert r.decoupling_zeros == (complex(-2.0),)
+    assert r.pbh_margin < 1e-12
+
+
+def test_no_input_reaches_nothing():
+    r = reachability(np.diag([-1.0, 0.5]), np.zeros((2, 0)), 1e-9, 1e-6)
+    assert r.rank == 0 and len(r.decoupling_zeros) == 2
+
+
+def test_scaling_is_a_similarity_transform():
+    rng = np.random.default_rng(1)
+    a, b = rng.normal(size=(4, 4)), rng.normal(size=(4, 2))
+    tx, tu = np.array([10.0, 0.1, 1.0, 100.0]), np.array([0.3, 1.0])
+    a_s, b_s = scaled(a, b, tx, tu)
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(a_s)),
+                               np.sort_complex(np.linalg.eigvals(a)), rtol=1e-10)
+    np.testing.assert_allclose(b_s, np.diag(1 / tx) @ b @ np.diag(tu))
+
+
+def test_available_inputs_follow_the_failed_components():
+    effectors = {"aileron": ["aileron"], "rudder": ["rudder"], "differential_thrust": ["engine"]}
+    assert available_inputs(frozenset(), effectors) == [
+        "elevator", "aileron", "rudder", "differential_thrust"]
+    assert available_inputs(frozenset({"aileron", "engine"}), effectors) == ["elevator", "rudder"]
+
+
+def test_a_copied_results_folder_verifies_and_names_a_changed_file(tmp_path):
+    results = tmp_path / "results"
+    (results / "gains" / "g").mkdir(parents=True)
+    (results / "logs").mkdir()
+    (results / "gains" / "g" / "N.parquet").write_bytes(b"gains")
+    (results / "summary.md").write_text("# summary\n")
+    (results / "logs" / "x.log").write_text("not covered")
+    write_manifest(results, {"seed": 1}, tmp_path)
+    copy = tmp_path / "elsewhere" / "results"
+    import shutil
+
+    shutil.copytree(results, copy)
+    assert verify(copy) == {"changed": [], "missing": [], "unlisted": []}
+    (copy / "summary.md").write_text("# edited\n")
+    (copy / "gains" / "g" / "N.parquet").unlink()
+    (copy / "logs" / "x.log").write_text("logs are not covered")
+    (copy / "extra.txt").write_text("new")
+    found = verify(copy)
+    assert found == {"changed": ["summary.md"], "missing": ["gains/g/N.parquet"],
+                     "unlisted": ["extra.txt"]}
+    with pytest.raises(FileNotFoundError, match="no manifest"):
+        verify(tmp_path)

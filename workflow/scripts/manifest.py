@@ -1,0 +1,9 @@
+"""Rule manifest: results/manifest.json, the config, versions, revision and checksums."""
+
+from pathlib import Path
+
+from msda.report.manifest import write_manifest
+
+path = write_manifest(Path(snakemake.output[0]).parent, snakemake.config,
+                      Path(snakemake.params.repository))
+open(snakemake.log[0], "w").write(f"wrote {path}\n")

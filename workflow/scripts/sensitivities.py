@@ -1,0 +1,13 @@
+"""Rule sensitivities: every design variable's and failure rate's normalized sensitivity."""
+
+import pandas as pd
+
+from msda.reliability.sensitivity import sensitivity_table
+from msda.tables import write_table
+
+p = snakemake.params
+table = sensitivity_table(pd.read_parquet(snakemake.input[0]), p.design_variables,
+                          p.failure_rates, p.baseline)
+write_table(table, snakemake.output[0])
+with open(snakemake.log[0], "w") as log:
+    log.write(table.to_string() + "\n")
