@@ -4,7 +4,10 @@ PYTHON ?= python3.11
 VENV := .venv
 STAMP := $(VENV)/.installed
 
-.PHONY: study test
+SLURM_VENV := .venv-slurm
+SLURM_STAMP := $(SLURM_VENV)/.installed
+
+.PHONY: study test test-slurm
 
 study: $(STAMP)
 	$(VENV)/bin/snakemake -c2
@@ -16,4 +19,16 @@ $(STAMP): pyproject.toml
 	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/python -m pip install --quiet --upgrade pip
 	$(VENV)/bin/python -m pip install --quiet -e '.[test]'
+	touch $@
+
+# A real single-node SLURM on this machine (root, Debian): installs slurm-wlm and munge,
+# starts the daemons, runs the small config through the slurm profile, compares with a
+# local run, stops the daemons it started. Its own venv keeps the SLURM plugin out of .venv.
+test-slurm: $(SLURM_STAMP)
+	$(SLURM_VENV)/bin/python tests/slurm_check.py
+
+$(SLURM_STAMP): pyproject.toml
+	test -x $(SLURM_VENV)/bin/python || $(PYTHON) -m venv $(SLURM_VENV)
+	$(SLURM_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(SLURM_VENV)/bin/python -m pip install --quiet -e '.[test,slurm]'
 	touch $@

@@ -15,7 +15,6 @@ second, evaluations per case, the share of time inside JSBSim, and the rest by c
 from __future__ import annotations
 
 import argparse
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -23,6 +22,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from workflow_copy import copy_workflow  # noqa: E402  (one copy routine for tests and benchmarks)
 
 
 def _snakemake(workdir: Path, *args: str) -> float:
@@ -38,10 +39,7 @@ def _snakemake(workdir: Path, *args: str) -> float:
 
 def run_scratch(cores: int) -> tuple[Path, float]:
     """Tune every case in a scratch copy; returns its results folder and the tuning wall time."""
-    work = Path(tempfile.mkdtemp(prefix="msda-tuning-"))
-    shutil.copy2(ROOT / "Snakefile", work / "Snakefile")
-    for folder in ("workflow", "config"):
-        shutil.copytree(ROOT / folder, work / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    work = copy_workflow(Path(tempfile.mkdtemp(prefix="msda-tuning-")))
     from msda.config import load
 
     _, study = load(work / "config" / "config.yaml")

@@ -102,3 +102,26 @@ def open_study_case(config: dict, baseline, state_name: str):
     state = {"name": state_name, "spec": config["states"][state_name],
              "failure_sets": [sorted(s) for s in study.state_failure_sets[state_name]]}
     return open_case(folder, trim_path, state, config["scenario"], config["flight"])
+
+
+def small_config(work: Path) -> dict:
+    """Make ``work``'s config the CI config: one design variable perturbed (3 geometries,
+    24 cases) and a short refinement search; everything else as the study's."""
+    path = work / "config" / "config.yaml"
+    config = yaml.safe_load(path.read_text())
+    config["perturbed_variables"] = ["wing_span"]
+    config["tuning"]["refine"].update(starts=2, max_iterations=4)
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    return config
+
+
+@pytest.fixture(scope="session")
+def small_study(tmp_path_factory) -> Path:
+    """A workflow copy with the CI config, run once from an empty results/ (``-c2``)."""
+    from workflow_copy import copy_workflow, snakemake
+
+    work = copy_workflow(tmp_path_factory.mktemp("small-study"))
+    small_config(work)
+    run = snakemake(work, "-c2", timeout=1200)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return work

@@ -122,25 +122,11 @@ def test_one_case_flies_through_the_workflow(tmp_path):
     pd.testing.assert_frame_equal(pd.read_parquet(work / target), before)
 
 
-def small_config(work):
-    """The CI config: one design variable perturbed (3 geometries, 24 cases) and a short
-    refinement search; everything else as the study's."""
-    path = work / "config" / "config.yaml"
-    config = yaml.safe_load(path.read_text())
-    config["perturbed_variables"] = ["wing_span"]
-    config["tuning"]["refine"].update(starts=2, max_iterations=4)
-    path.write_text(yaml.safe_dump(config, sort_keys=False))
-    return config
-
-
 @pytest.mark.slow
-def test_the_whole_study_on_a_small_config_and_its_report(tmp_path):
+def test_the_whole_study_on_a_small_config_and_its_report(small_study, tmp_path):
     """Every rule from an empty results/ to the manifest, then the HTML report, on the CI
     config; the copied folder verifies against its manifest."""
-    work = copy_workflow(tmp_path)
-    small_config(work)
-    run = snakemake(work, "-c2", timeout=1200)
-    assert run.returncode == 0, run.stderr[-3000:]
+    work = small_study
     results = work / "results"
     performance = pd.read_parquet(results / "performance.parquet")
     assert len(performance) == 24 and performance[["ps_fpm", "phi_dev_deg"]].notna().all().all()
@@ -157,11 +143,11 @@ def test_the_whole_study_on_a_small_config_and_its_report(tmp_path):
             assert (results / "figures" / f"{name}{suffix}").stat().st_size > 5_000, name
     summary = (results / "summary.md").read_text()
     assert "## Safe cases per state" in summary and "Table 5" in summary
-    report = snakemake(work, "--report", "results/report.html", timeout=600)
-    assert report.returncode == 0, report.stderr[-3000:]
-    assert (results / "report.html").stat().st_size > 100_000
     copy = tmp_path / "colleague" / "results"
     shutil.copytree(results, copy)
     verified = subprocess.run([sys.executable, "-m", "msda.cli", "verify", str(copy)],
                               capture_output=True, text=True)
     assert verified.returncode == 0 and "matches its manifest" in verified.stdout, verified.stdout
+    report = snakemake(work, "--report", "results/report.html", timeout=600)
+    assert report.returncode == 0, report.stderr[-3000:]
+    assert (results / "report.html").stat().st_size > 100_000

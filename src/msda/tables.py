@@ -20,7 +20,8 @@ def write_table(df, path: str | Path, metadata: dict | None = None) -> None:
     path : str or Path
         Target file; its folder is created if missing.
     metadata : dict, optional
-        JSON-serialisable values stored under ``msda`` in the file's key-value metadata.
+        JSON-serialisable values stored under ``msda`` in the file's key-value metadata,
+        with ``slurm_job_id`` added when the job runs under SLURM.
     """
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -28,6 +29,7 @@ def write_table(df, path: str | Path, metadata: dict | None = None) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     table = pa.Table.from_pandas(df, preserve_index=False)
+    metadata = {**(metadata or {}), **_provenance()}
     if metadata:
         merged = dict(table.schema.metadata or {})
         merged[b"msda"] = json.dumps(metadata, sort_keys=True).encode()
@@ -38,6 +40,36 @@ def write_table(df, path: str | Path, metadata: dict | None = None) -> None:
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+class TableError(ValueError):
+    """An upstream table that cannot be read; the message names the file and the cause."""
+
+
+def read_table(path: str | Path):
+    """A Parquet table as a DataFrame.
+
+    Raises
+    ------
+    TableError
+        Naming the file, if it is missing, truncated or not Parquet (pyarrow's own message
+        names neither the file nor what to do).
+    """
+    import pandas as pd
+
+    try:
+        return pd.read_parquet(path)
+    except Exception as e:  # pyarrow raises several types, none naming the file
+        raise TableError(
+            f"{path}: cannot read this table ({type(e).__name__}: {e}); it is corrupt or "
+            f"truncated: delete it and rerun snakemake to rebuild it"
+        ) from None
+
+
+def _provenance() -> dict:
+    """Where the writing job ran, when a batch system ran it: ``slurm_job_id``."""
+    job = os.environ.get("SLURM_JOB_ID")
+    return {"slurm_job_id": job} if job else {}
 
 
 def read_metadata(path: str | Path) -> dict:

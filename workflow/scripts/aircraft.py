@@ -3,27 +3,25 @@
 import logging
 from pathlib import Path
 
-import pandas as pd
-
 from msda.aircraft.geometry import build
 from msda.aircraft.jsbsim_model import params_from_config, positions, write_aircraft
 from msda.flight.autopilot import SYSTEM_NAME, authority, write_autopilot
 from msda.flight.linearize import linear_table, linearize
 from msda.flight.simulate import load_fdm
 from msda.flight.trim import climbing_turn, trim, write_trim
-from msda.tables import write_table
+from msda.tables import read_table, write_table
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, filemode="w")
 p = snakemake.params
 name = snakemake.wildcards.geometry
 folder = Path(snakemake.output.aircraft)
-derivatives = pd.read_parquet(snakemake.input.derivatives).iloc[0].to_dict()
+derivatives = read_table(snakemake.input.derivatives).iloc[0].to_dict()
 mass_groups = {row.group: (row.weight_lb, row.x_ft, row.y_ft, row.z_ft)
-               for row in pd.read_parquet(snakemake.input.mass).itertuples()}
+               for row in read_table(snakemake.input.mass).itertuples()}
 geometry = build(p.aircraft, p.design)
 propulsion, limits = params_from_config(p.aircraft)
-write_aircraft(folder.parent.parent, name, derivatives, pd.read_parquet(snakemake.input.alpha_sweep),
-               pd.read_parquet(snakemake.input.polar),
+write_aircraft(folder.parent.parent, name, derivatives, read_table(snakemake.input.alpha_sweep),
+               read_table(snakemake.input.polar),
                positions(geometry, mass_groups, p.aircraft["mass"]["loading"]["crew_x_ft"]),
                propulsion=propulsion, limits=limits, extra_systems=(SYSTEM_NAME,))
 write_autopilot(folder / "Systems", authority(limits))

@@ -2,14 +2,13 @@
 
 import logging
 
-import pandas as pd
-
 from msda.report.figures import drag_polar_figure
+from msda.tables import read_table
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, filemode="w")
 figure = drag_polar_figure(
-    pd.read_parquet(snakemake.input.polar),
-    pd.read_parquet(snakemake.input.derivatives).iloc[0],
+    read_table(snakemake.input.polar),
+    read_table(snakemake.input.derivatives).iloc[0],
     snakemake.params.published_cd0,
 )
 figure.savefig(snakemake.output[0], dpi=150)

@@ -11,7 +11,7 @@ from msda.flight.linearize import INPUTS, model_from_table
 from msda.flight.reachability import (
     available_inputs, format_zeros, reachability, scaled, state_scales,
 )
-from msda.tables import read_metadata, write_table
+from msda.tables import read_metadata, read_table, write_table
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, filemode="w",
                     format="%(message)s")
@@ -22,7 +22,7 @@ input_scale = authority(limits)
 x_scale = state_scales(cfg["state_scales"])
 rows = []
 for geometry, path in zip(p.geometries, snakemake.input.linear):
-    model = model_from_table(pd.read_parquet(path))
+    model = model_from_table(read_table(path))
     converged = bool(read_metadata(path)["trim_converged"])
     finite = bool(np.all(np.isfinite(model.a)) and np.all(np.isfinite(model.b)))
     for state, failed in p.states.items():

@@ -1,12 +1,10 @@
 """Rule sensitivities: every design variable's and failure rate's normalized sensitivity."""
 
-import pandas as pd
-
 from msda.reliability.sensitivity import sensitivity_table
-from msda.tables import write_table
+from msda.tables import read_table, write_table
 
 p = snakemake.params
-table = sensitivity_table(pd.read_parquet(snakemake.input[0]), p.design_variables,
+table = sensitivity_table(read_table(snakemake.input[0]), p.design_variables,
                           p.failure_rates, p.baseline)
 write_table(table, snakemake.output[0])
 with open(snakemake.log[0], "w") as log:

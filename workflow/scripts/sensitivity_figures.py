@@ -1,12 +1,11 @@
 """Rule sensitivity_figures: the normalized sensitivities of each expected value (the
 paper's Figs. 11-13)."""
 
-import pandas as pd
-
 from msda.report.figures import save, sensitivity_figure
+from msda.tables import read_table
 
 TITLES = {"eg_ps": "E_G(Ps)", "eg_phi_dev": "E_G(phi_dev)", "ea": "E_A"}
-table = pd.read_parquet(snakemake.input[0])
+table = read_table(snakemake.input[0])
 for (metric, durations), png in zip(snakemake.params.durations.items(), snakemake.output):
     save(sensitivity_figure(table, metric, durations,
                             f"Normalized sensitivities of {TITLES[metric]}"), png)

@@ -1,14 +1,14 @@
 """Rule state_probability_figure: every state's probability against mission time."""
 
 import numpy as np
-import pandas as pd
 
 import msda.config
 from msda.reliability.markov import state_probabilities
 from msda.report.figures import save, state_probability_figure
+from msda.tables import read_table
 
 study = msda.config.check(snakemake.config)
-table = pd.read_parquet(snakemake.input[0])
+table = read_table(snakemake.input[0])
 marked = sorted(table["duration_h"].unique())
 times = np.logspace(0, np.log10(max(marked) * 2.0), 200)
 curves = state_probabilities(snakemake.params.components, study.state_failure_sets, times)

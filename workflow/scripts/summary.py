@@ -1,13 +1,12 @@
 """Rule summary: results/summary.md, the headline numbers beside the published ones."""
 
-import pandas as pd
-
 from msda.report.summary import summary_markdown
+from msda.tables import read_table
 
 i = snakemake.input
-text = summary_markdown(pd.read_parquet(i.performance), pd.read_parquet(i.probabilities),
-                        pd.read_parquet(i.expected), pd.read_parquet(i.sensitivities),
-                        pd.read_parquet(i.reachability), snakemake.params.published,
+text = summary_markdown(read_table(i.performance), read_table(i.probabilities),
+                        read_table(i.expected), read_table(i.sensitivities),
+                        read_table(i.reachability), snakemake.params.published,
                         snakemake.params.baseline)
 with open(snakemake.output[0], "w") as f:
     f.write(text)

@@ -13,7 +13,7 @@ from msda.flight.autopilot import authority
 from msda.flight.case import open_case
 from msda.flight.optimize import gains_rows, refine_case
 from msda.flight.tuning import gains_from_rows, tune_case
-from msda.tables import write_table
+from msda.tables import read_table, write_table
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, filemode="w",
                     format="%(message)s")
@@ -28,7 +28,7 @@ for loop, t in tuned.items():
     logging.info("%s -> %s: %s %s", loop, t.effector, t.method, t.gains)
 warm = None
 if "warm" in snakemake.input.keys():
-    warm = gains_from_rows(pd.read_parquet(snakemake.input.warm).to_dict("records"))
+    warm = gains_from_rows(read_table(snakemake.input.warm).to_dict("records"))
     logging.info("warm start from %s: %s", snakemake.input.warm, warm)
 _, limits = params_from_config(p.aircraft)
 refinement = refine_case(search.simulator, case.simulator, case.state, tuned, authority(limits),

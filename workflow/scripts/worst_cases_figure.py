@@ -1,11 +1,10 @@
 """Rule worst_cases_figure: time histories of each state's worst case (largest bank
 deviation)."""
 
-import pandas as pd
-
 from msda.report.figures import save, time_history_figure
+from msda.tables import read_table
 
-performance = pd.read_parquet(snakemake.input.performance)
+performance = read_table(snakemake.input.performance)
 worst = performance.loc[performance.groupby("state", sort=False)["phi_dev_deg"].idxmax()]
 histories = {}
 for row in worst.itertuples():
@@ -13,6 +12,6 @@ for row in worst.itertuples():
     if path not in snakemake.input.histories:
         raise ValueError(f"{path}: the worst case of {row.state} is not among the rule's inputs")
     label = f"{row.state} {row.geometry} (phi_dev {row.phi_dev_deg:.1f} deg{', departed' if row.departed else ''})"
-    histories[label] = pd.read_parquet(path)
+    histories[label] = read_table(path)
 save(time_history_figure(histories, snakemake.params.bank_deg), snakemake.output[0])
 open(snakemake.log[0], "w").write("\n".join(histories) + "\n")

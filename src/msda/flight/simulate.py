@@ -146,11 +146,16 @@ def load_fdm(root: str | Path, name: str, dt_s: float):
 
     The step is set before loading, so the FCS components cache the right one.
     """
+    model = Path(root) / "aircraft" / name / f"{name}.xml"
+    if not model.is_file():
+        raise FileNotFoundError(f"{model}: the aircraft file is missing; rerun the aircraft "
+                                f"rule for {name!r} (snakemake -f {Path(root) / 'aircraft' / name})")
     fdm = _silent_fdm(root)
     fdm.set_debug_level(0)
     fdm.set_dt(dt_s)
     if not fdm.load_model(name):
-        raise RuntimeError(f"JSBSim could not load aircraft {name!r} from {root}/aircraft")
+        raise RuntimeError(f"{model}: JSBSim could not load this aircraft (a file it includes "
+                           f"is missing or not valid JSBSim XML)")
     return fdm
 
 
