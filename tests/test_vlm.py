@@ -337,3 +337,13 @@ def test_control_sign_conventions():
     flap = result.controls["flap"]
     assert flap.CL > 0.0 and flap.Cm < 0.0
     assert flap.per_degree()["CL"] == pytest.approx(flap.CL * math.pi / 180.0)
+
+
+def test_a_singular_lattice_is_refused_with_its_name_and_cause():
+    """The same surface twice at one place, in one COMPONENT (no vortex core between them):
+    two identical rows of the influence matrix."""
+    config = read_avl(CASES / "bertin_smith.avl")
+    surfaces = tuple(dataclasses.replace(s, component=1) for s in config.surfaces) * 2
+    twice = dataclasses.replace(config, title="twice", surfaces=surfaces)
+    with pytest.raises(ValueError, match=r"twice: the vortex lattice is singular"):
+        Lattice.from_configuration(twice)

@@ -11,7 +11,10 @@ from msda.tables import write_table
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, filemode="w")
 geometry_id = snakemake.wildcards.geometry
 p = snakemake.params
-model = analyse(p.aircraft, p.aero, p.lattice, p.scenario, p.design)
+try:
+    model = analyse(p.aircraft, p.aero, p.lattice, p.scenario, p.design)
+except ValueError as e:  # a singular lattice, an impossible planform: say which geometry
+    raise ValueError(f"geometry {geometry_id} (design {p.design}): {e}") from None
 meta = {"geometry": geometry_id, "design": p.design}
 write_table(pd.DataFrame([{"geometry": geometry_id, **model.derivatives}]),
             snakemake.output.derivatives, meta)

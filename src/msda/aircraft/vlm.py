@@ -950,7 +950,17 @@ class Lattice:
                 aic[row] = 0.0
                 aic[row, m.first[m.strip_of[row]] : row + 1] = 1.0
             wv_gam = _influence(cfg, m, m.rv, m.component, beta, self.vortex_core, True)
-            self._factored[mach] = _Factored(scipy.linalg.lu_factor(aic), wv_gam)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)  # judged below
+                lu = scipy.linalg.lu_factor(aic)
+            pivots = np.abs(np.diag(lu[0]))
+            if not np.all(np.isfinite(pivots)) or pivots.min() <= 1e-12 * pivots.max():
+                raise ValueError(
+                    f"{cfg.title}: the vortex lattice is singular (smallest pivot "
+                    f"{pivots.min():.3g}, largest {pivots.max():.3g}): two surfaces coincide or "
+                    f"a surface has no area; check this geometry's design-variable values"
+                )
+            self._factored[mach] = _Factored(lu, wv_gam)
         return self._factored[mach]
 
     def solve(
