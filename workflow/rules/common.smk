@@ -43,20 +43,3 @@ FLIGHT_SUMMARIES = expand(
 #: The expected values whose sensitivities are drawn, each with its durations (config).
 SENSITIVITY_DURATIONS = config["report"]["sensitivity_durations_h"]
 SENSITIVITY_METRICS = tuple(SENSITIVITY_DURATIONS)
-
-#: Everything the study produces, which the manifest covers and `rule all` asks for.
-FINAL_OUTPUTS = [
-    "results/markov/state_probabilities.parquet",
-    "results/aero/derivatives.parquet",
-    "results/figures/drag_polar.png",
-    *FLIGHT_SUMMARIES,
-    "results/performance.parquet",
-    "results/expected.parquet",
-    "results/sensitivities.parquet",
-    "results/reachability.parquet",
-    "results/figures/bank_vs_ps.png",
-    *expand("results/figures/sensitivity_{metric}.png", metric=SENSITIVITY_METRICS),
-    "results/figures/worst_cases.png",
-    "results/figures/state_probabilities.png",
-    "results/summary.md",
-]

@@ -95,6 +95,25 @@ rule summary:
         "../scripts/summary.py"
 
 
+#: Everything the study produces, which the manifest covers and `rule all` asks for: the
+#: rules' own outputs, so no path is written twice.
+FINAL_OUTPUTS = [
+    *rules.markov.output,
+    *rules.aero_table.output,
+    *rules.drag_polar_figure.output,
+    *FLIGHT_SUMMARIES,
+    *rules.performance.output,
+    *rules.expected.output,
+    *rules.sensitivities.output,
+    *rules.reachability.output,
+    *rules.bank_ps_figure.output,
+    *rules.sensitivity_figures.output,
+    *rules.worst_cases_figure.output,
+    *rules.state_probability_figure.output,
+    *rules.summary.output,
+]
+
+
 rule manifest:
     input:
         FINAL_OUTPUTS,

@@ -269,17 +269,17 @@ def multistart(sim: Simulator, state: FlightState, gains: dict[str, Gains], loop
     best_j = current.evaluate()
     candidates = [(gains[loop], best_j)]
     log = [f"{loop}: current gains J = {best_j:.6g}"]
-    starts: list[tuple[str, np.ndarray | None]] = []
+    labels: list[str] = []
     if warm is not None:
         if warm.kp * box.sign < 0.0:
             log.append(f"{loop}: warm start skipped: its plant sign differs from this geometry's")
         else:
             box = _holding(box, warm, refine["widen_factor"])
-            starts.append(("warm", None))
-    starts += [(str(i), None) for i in range(refine["starts"])]
+            labels.append("warm")
+    labels += [str(i) for i in range(refine["starts"])]
     results: list[StartResult] = []
     widenings = 0
-    for label, _ in starts:
+    for label in labels:
         z0 = box.point(warm) if label == "warm" else rng.uniform(size=len(GAIN_NAMES))
         objective = _Objective(sim, state, gains, loop, box, setpoints, duration_s,
                                failure_time_s, refine["abandon_factor"] * best_j, refine["fd_step"])

@@ -87,16 +87,17 @@ def expected_table(performance, probabilities, baseline: str):
     weightings = probabilities.groupby(["perturbed", "rate_factor", "duration_h"], sort=False)
     for geometry, cases in performance.groupby("geometry", sort=False):
         by_state = cases.set_index("state")
+        safe = by_state["safe"].to_dict()
+        metrics = {c: by_state[m].to_dict() for c, m in EXPECTED_COLUMNS.items() if m is not None}
         for (perturbed, factor, duration), p in weightings:
             if perturbed != "none" and geometry != baseline:
                 continue
             p_state = dict(zip(p["state"], p["p"]))
             row = {"geometry": geometry, "perturbed": perturbed, "rate_factor": float(factor),
                    "duration_h": float(duration)}
-            for column, metric in EXPECTED_COLUMNS.items():
-                row[column] = (expected_availability(p_state, by_state["safe"].to_dict())
-                               if metric is None
-                               else expected_performance(p_state, by_state[metric].to_dict()))
+            for column in EXPECTED_COLUMNS:
+                row[column] = (expected_performance(p_state, metrics[column]) if column in metrics
+                               else expected_availability(p_state, safe))
             rows.append(row)
     return pd.DataFrame(rows)
 
@@ -116,12 +117,15 @@ def performance_table(summaries, geometries, states):
     """
     import pandas as pd
 
+    from collections import Counter
+
     table = pd.concat(summaries, ignore_index=True)
     keys = list(zip(table["geometry"], table["state"]))
     expected = [(g, s) for g in geometries for s in states]
-    if sorted(keys) != sorted(expected):
+    counts = Counter(keys)
+    if counts != Counter(expected):
         missing = sorted(set(expected) - set(keys))
-        extra = sorted(k for k in set(keys) if keys.count(k) > 1 or k not in expected)
+        extra = sorted(k for k, n in counts.items() if n > 1 or k not in set(expected))
         raise ValueError(f"flight summaries: missing {missing}, repeated or unknown {extra}")
     order = {k: i for i, k in enumerate(expected)}
     table = table.iloc[sorted(range(len(keys)), key=lambda i: order[keys[i]])]
