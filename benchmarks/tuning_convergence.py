@@ -2,10 +2,10 @@
 effort, and whether its J and its label move.
 
 "Twice the effort" for msda's refinement (docs/method.md#refinement): twice the surrogate's
-starts, screening points, passes and JSBSim candidates, a fresh seed, the polish's
-convergence test ten times tighter (its last poll step, its relative decrease and its
-resolution floor each divided by 10) and four times its flight budget, so that no budget
-binds first. Everything else is the study's config.
+starts, screening points, passes and JSBSim candidates, twice the starts the polish
+screens, a fresh seed, the polish's convergence test ten times tighter (its last poll
+step, its relative decrease and its resolution floor each divided by 10) and four times its
+flight budget, so that no budget binds first. Everything else is the study's config.
 
 From a finished study's results folder (``--results``, default ``results``) it copies the
 workflow into a scratch folder, links the aircraft, trims and linear models there, re-tunes
@@ -14,9 +14,11 @@ cases of the same states, the warm starts) and writes
 ``<results>/benchmarks/tuning_convergence.parquet``: one row per refined case, ``geometry,
 state, j_opt, j_opt_double, safe, safe_double`` and the relative change. It prints the
 label changes, the median and worst relative change of j_opt (targets 0, 2 %, 10 %), the
-converged share of both runs and the wall time.
+converged share of both runs and the wall time. ``--geometries`` restricts it to those
+geometries' cases (their table is ``tuning_convergence_<geometries>.parquet``).
 
     .venv/bin/python benchmarks/tuning_convergence.py [--results results] [--cores 2]
+        [--geometries baseline ...]
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ def doubled(refine: dict) -> dict:
     s["max_passes"] *= 2
     s["search_passes"] *= 2
     s["candidates"] *= 2
+    p["starts"] *= 2
     for key in ("step_min", "decrease", "resolution"):
         p[key] /= 10.0
     p["max_flights"] *= 4
@@ -59,6 +62,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", type=Path, default=ROOT / "results")
     parser.add_argument("--cores", type=int, default=2)
+    parser.add_argument(
+        "--geometries",
+        nargs="+",
+        help="only these geometries' cases (written to tuning_convergence_<geometries>.parquet)",
+    )
     args = parser.parse_args()
 
     import pandas as pd
@@ -67,6 +75,8 @@ def main() -> None:
     refined = []
     for path in sorted((results / "gains").glob("*/*.parquet")):
         table = pd.read_parquet(path)
+        if args.geometries and path.parent.name not in args.geometries:
+            continue
         if (table["starts"] > 0).any():
             refined.append((path.parent.name, path.stem, table))
     if not refined:
@@ -121,10 +131,12 @@ def main() -> None:
     frame = pd.DataFrame(rows)
     from msda.tables import write_table
 
-    write_table(frame, results / "benchmarks" / "tuning_convergence.parquet")
+    name = "tuning_convergence" + ("_" + "_".join(args.geometries) if args.geometries else "")
+    write_table(frame, results / "benchmarks" / f"{name}.parquet")
     change = frame["relative_change"].abs()
     flips = frame[frame["safe"] != frame["safe_double"]]
-    print(f"refined cases re-tuned with twice the effort: {len(frame)} ({wall:.0f} s wall)")
+    subset = f" of {', '.join(args.geometries)}" if args.geometries else ""
+    print(f"refined cases{subset} re-tuned with twice the effort: {len(frame)} ({wall:.0f} s wall)")
     print(f"label changes: {len(flips)} (target 0)")
     for _, row in flips.iterrows():
         print(f"  {row.geometry}/{row.state}: safe {row.safe} -> {row.safe_double}")

@@ -303,7 +303,8 @@ tuning:
       amplitude: {elevator: 0.035}
   # Refinement of the Ziegler-Nichols gains to a verified local optimum (msda.flight.optimize,
   # docs/method.md#refinement): a global multi-start search on the linear surrogate, then a
-  # pattern search in JSBSim at the study's step that ends on a failed poll. A loop is
+  # pattern search in JSBSim at the study's step that ends on a failed poll along the gains
+  # and along as many turned directions. A loop is
   # refined when its RMS error over the metric window exceeds its tolerance; the defaults
   # are the autopilot hold limits of MIL-F-9490D (roll attitude +/-1 deg, sideslip in a
   # coordinated turn 2 deg, airspeed +/-5 kt), applied as RMS.
@@ -312,11 +313,15 @@ tuning:
     starts: 10                    # surrogate pattern searches per refined loop (best distinct screened points)
     seed: 20120501                # with the case's name, seeds each loop's screening points
     warm_start: true              # also start from the baseline geometry's optimum (same state)
-    bound_factor: 3.0             # PID upper bounds = this x the Ziegler-Nichols magnitudes
-    bound_margin: 0.02            # an optimum this close (normalized) to an upper bound is on it
+    # the controller's five parameters (docs/method.md#refinement): the PID magnitudes with
+    # the filter's static gain folded in, within this range x the Ziegler-Nichols (or the
+    # fallback's) magnitudes, and the lead-lag's zero and pole time constants; searched in
+    # logarithm, the Ziegler-Nichols point (identity filter) in the middle
+    gain_range: {min: 0.01, max: 100.0}
+    time_constant_s: {min: 0.01, max: 100.0}
+    bound_margin: 0.02            # an optimum this close (normalized) to an upper bound is on it (0.08 decades)
     widen_factor: 2.0             # a bound the optimum sits on is multiplied by this
     max_widenings: 2              # per loop
-    lead_lag: {min: 0.1, max: 10.0}   # c2, c3, c4 in [min, max], c1 in [0, max]; identity = 1
     # bounds of a loop the relay could not tune: kp commands the effector's whole authority
     # at this error (deg, deg, kt), ki = kp / integral_time_s, kd = kp * derivative_time_s
     fallback:
@@ -332,13 +337,14 @@ tuning:
       step_min: 0.0125            # their last
       max_passes: 12              # batched polls per search
       search_passes: 3            # batched polls of a search step in the polish (corrected surrogate)
-      candidates: 3               # distinct surrogate optima flown in JSBSim
+      candidates: 10              # distinct surrogate optima flown in JSBSim (all of them, at most)
     polish:                       # the JSBSim stage, at the study's step (flight.dt_s)
-      step: 0.01                  # first poll step (normalized)
-      step_min: 0.005             # the convergence test's resolution: a failed poll at this step
+      starts: 3                   # the best distinct points flown, each polished; the lowest optimum wins
+      step: 0.008                 # first poll step (normalized: 0.032 decades, a ratio of 1.077)
+      step_min: 0.001             # the convergence test's resolution: failed polls at this step (a ratio of 1.0093)
       decrease: 1.0e-4            # a poll point must lower J by this (relative) to count,
-      resolution: 0.01            # and by the J of an RMS error of this x the loop's tolerance
-      max_flights: 400            # JSBSim flights per loop; spent first, the loop is not converged
+      resolution: 0.001           # and by the J of an RMS error of this x the loop's tolerance
+      max_flights: 1000           # JSBSim flights per loop; spent first, the loop is not converged
 
 # Reachability of the linearized aircraft (msda.flight.reachability, docs/method.md#reachability). The
 # state is scaled by what counts as a significant change of each quantity, the inputs by

@@ -494,25 +494,31 @@ properties:
       refine:
         type: object
         additionalProperties: false
-        required: [tolerance_rms, starts, seed, warm_start, bound_factor, bound_margin,
-                   widen_factor, max_widenings, lead_lag, fallback, abandon_factor, surrogate,
-                   polish]
+        required: [tolerance_rms, starts, seed, warm_start, gain_range, time_constant_s,
+                   bound_margin, widen_factor, max_widenings, fallback, abandon_factor,
+                   surrogate, polish]
         properties:
           tolerance_rms: {$ref: "#/$defs/per_loop_positive"}
           starts: {type: integer, minimum: 1, maximum: 1000}
           seed: {type: integer, minimum: 0}
           warm_start: {type: boolean}
-          bound_factor: {type: number, exclusiveMinimum: 1.0}
-          bound_margin: {type: number, exclusiveMinimum: 0.0, exclusiveMaximum: 0.5}
-          widen_factor: {type: number, exclusiveMinimum: 1.0}
-          max_widenings: {type: integer, minimum: 0, maximum: 20}
-          lead_lag:
+          gain_range:
             type: object
             additionalProperties: false
             required: [min, max]
             properties:
               min: {$ref: "#/$defs/positive"}
               max: {$ref: "#/$defs/positive"}
+          time_constant_s:
+            type: object
+            additionalProperties: false
+            required: [min, max]
+            properties:
+              min: {$ref: "#/$defs/positive"}
+              max: {$ref: "#/$defs/positive"}
+          bound_margin: {type: number, exclusiveMinimum: 0.0, exclusiveMaximum: 0.5}
+          widen_factor: {type: number, exclusiveMinimum: 1.0}
+          max_widenings: {type: integer, minimum: 0, maximum: 20}
           fallback:
             type: object
             additionalProperties: false
@@ -539,8 +545,9 @@ properties:
           polish:
             type: object
             additionalProperties: false
-            required: [step, step_min, decrease, resolution, max_flights]
+            required: [starts, step, step_min, decrease, resolution, max_flights]
             properties:
+              starts: {type: integer, minimum: 1, maximum: 1000}
               step: {type: number, exclusiveMinimum: 0.0, maximum: 0.5}
               step_min: {type: number, exclusiveMinimum: 0.0, maximum: 0.5}
               decrease: {type: number, minimum: 0.0, exclusiveMaximum: 1.0}

@@ -133,10 +133,16 @@ BAD = [
         ["failed_engine", "'middle'"],
     ),
     (
-        "identity filter outside the lead-lag box",
-        ("tuning", "refine", "lead_lag"),
+        "Ziegler-Nichols gains outside the gain range",
+        ("tuning", "refine", "gain_range"),
         {"min": 1.5, "max": 10.0},
-        ["tuning.refine.lead_lag", "1.5"],
+        ["tuning.refine.gain_range", "1.5"],
+    ),
+    (
+        "an empty range of time constants",
+        ("tuning", "refine", "time_constant_s"),
+        {"min": 10.0, "max": 10.0},
+        ["tuning.refine.time_constant_s", "10.0"],
     ),
     (
         "surrogate step not dividing the record interval",
@@ -273,7 +279,7 @@ NON_FINITE = [
     (("flight", "dt_s"), float("nan")),
     (("design_variables", "wing_span", "low"), float("nan")),
     (("scenario", "airspeed_kcas"), float("inf")),
-    (("tuning", "refine", "bound_factor"), float("inf")),
+    (("tuning", "refine", "gain_range", "max"), float("inf")),
     (("mission_durations_h",), [8.0, float("nan")]),
 ]
 

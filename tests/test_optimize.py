@@ -31,17 +31,15 @@ SCENARIO = Scenario(
     failed_engine="left",
     metric_window_s=(40.0, 60.0),
 )
-#: The box of the analytic tests: kp, ki, kd in [0, 1], c1 in [0, 10], c2..c4 in [0.1, 10].
-BOX = Box(
-    np.array([0.0, 0.0, 0.0, 0.0, 0.1, 0.1, 0.1]),
-    np.array([1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 10.0]),
-    -1.0,
-)
-#: A Ziegler-Nichols result whose box (bound_factor 3 x its PID magnitudes) is `BOX`.
+#: The box of the analytic tests: K_p, K_i, K_d in [0.01, 100], both time constants in
+#: [0.01, 100] s.
+BOX = Box(np.full(5, 0.01), np.full(5, 100.0), -1.0)
+#: A Ziegler-Nichols result whose box (gain range 0.01 to 100 x its PID magnitudes) is
+#: `BOX`; its point is the box's centre.
 ZN = TunedLoop(
     "bank",
     "aileron",
-    Gains(kp=-1 / 3, ki=-1 / 3, kd=-1 / 3),
+    Gains(kp=-1.0, ki=-1.0, kd=-1.0),
     RelayResult(True, -1.0, 1.0, 1.0, 1.0, ""),
     "Z-N",
 )
@@ -95,11 +93,11 @@ def refine_options(**changes):
         "starts": 10,
         "seed": 7,
         "warm_start": False,
-        "bound_factor": 3.0,
+        "gain_range": {"min": 0.01, "max": 100.0},
+        "time_constant_s": {"min": 0.01, "max": 100.0},
         "bound_margin": 0.02,
         "widen_factor": 2.0,
         "max_widenings": 0,
-        "lead_lag": {"min": 0.1, "max": 10.0},
         "fallback": {
             "full_authority_error": {"bank": 10.0, "yaw": 5.0, "airspeed": 10.0},
             "integral_time_s": 2.0,
@@ -117,6 +115,7 @@ def refine_options(**changes):
             "candidates": 3,
         },
         "polish": {
+            "starts": 3,
             "step": 0.01,
             "step_min": 0.005,
             "decrease": 1e-4,
@@ -143,13 +142,35 @@ def _bowl(centre, floor=0.0, scale=1.0):
     return lambda z: floor + scale * ((np.atleast_2d(z) - centre) ** 2).sum(axis=1)
 
 
-def test_box_maps_gains_and_back():
+def _response(g: Gains, omega: np.ndarray) -> np.ndarray:
+    """The controller's frequency response, PID times lead-lag (an unused filter is 1)."""
+    s = 1j * omega
+    pid = g.kp + g.ki / s + g.kd * s
+    return pid * ((g.c1 * s + g.c2) / (g.c3 * s + g.c4) if g.uses_lead_lag else 1.0)
+
+
+def test_the_box_holds_the_controller_and_not_its_seven_numbers():
+    """Seven gains hold two directions that change nothing (the four filter coefficients
+    scaled alike; the filter's static gain against the PID's): every controller of one
+    family maps to one point, and back to gains of the same frequency response."""
+    omega = np.logspace(-2, 2, 9)
     g = Gains(kp=-0.4, ki=-0.2, kd=-0.05, c1=2.0, c2=3.0, c3=0.5, c4=4.0)
-    assert BOX.gains(BOX.point(g)).as_dict() == pytest.approx(g.as_dict())
-    # the identity filter is the middle of the logarithmic c2..c4 box [0.1, 10]
-    assert BOX.point(Gains(kp=-1.0))[4:] == pytest.approx([0.5] * 3)
-    wide = BOX.widened(np.array([True] + [False] * 6), 2.0)
-    assert wide.upper[0] == 2.0 and np.array_equal(wide.upper[1:], BOX.upper[1:])
+    same = [
+        Gains(g.kp, g.ki, g.kd, *(7.0 * c for c in (g.c1, g.c2, g.c3, g.c4))),
+        Gains(2.0 * g.kp, 2.0 * g.ki, 2.0 * g.kd, g.c1 / 2.0, g.c2 / 2.0, g.c3, g.c4),
+    ]
+    z = BOX.point(g)
+    assert z.shape == (5,)
+    for other in same:
+        np.testing.assert_allclose(_response(other, omega), _response(g, omega), rtol=1e-12)
+        np.testing.assert_allclose(BOX.point(other), z, rtol=1e-12, atol=1e-15)
+    back = BOX.gains(z)
+    assert (back.c2, back.c4) == (1.0, 1.0)
+    np.testing.assert_allclose(_response(back, omega), _response(g, omega), rtol=1e-12)
+    # PID alone: the identity filter, in the middle of the time constants' range
+    assert BOX.point(Gains(kp=-1.0, ki=-1.0, kd=-1.0)) == pytest.approx([0.5] * 5)
+    wide = BOX.widened(np.array([True] + [False] * 4), 2.0)
+    assert wide.upper[0] == 200.0 and np.array_equal(wide.upper[1:], BOX.upper[1:])
 
 
 def test_bounds_come_from_ziegler_nichols_or_the_effector_authority():
@@ -157,15 +178,17 @@ def test_bounds_come_from_ziegler_nichols_or_the_effector_authority():
     zn = TunedLoop("bank", "aileron", Gains(-0.012, -0.008, -0.0045), relay, "Z-N")
     box = initial_box(zn, {"aileron": 0.35}, refine_options())
     assert box.sign == -1.0
-    np.testing.assert_allclose(box.upper[:3], [0.036, 0.024, 0.0135])
+    np.testing.assert_allclose(box.upper[:3], [1.2, 0.8, 0.45])
+    np.testing.assert_allclose(box.lower[:3], [1.2e-4, 8e-5, 4.5e-5])
+    np.testing.assert_allclose([box.lower[3:], box.upper[3:]], [[0.01] * 2, [100.0] * 2])
     untuned = TunedLoop("bank", "rudder", Gains(), RelayResult(False, 1.0, 0, 0, 0, ""), "open")
     box = initial_box(untuned, {"rudder": 0.35}, refine_options())
     # the gain that commands the whole 0.35 rad at a 10 deg error; Ti 2 s, Td 1 s
-    np.testing.assert_allclose(box.upper[:3], [0.035, 0.0175, 0.035])
+    np.testing.assert_allclose(box.upper[:3], 100.0 * np.array([0.035, 0.0175, 0.035]))
     assert box.sign == 1.0  # rudder to bank: the physical sign (EXPECTED_SIGN)
 
 
-OPTIMUM_Z = np.array([0.3, 0.5, 0.2, 0.2, 0.65, 0.7, 0.55])
+OPTIMUM_Z = np.array([0.3, 0.6, 0.2, 0.65, 0.55])
 
 
 def test_refinement_converges_on_a_known_interior_optimum():
@@ -176,17 +199,17 @@ def test_refinement_converges_on_a_known_interior_optimum():
     bank = refined.loops["bank"]
     assert bank.refined and bank.converged and "converged" in bank.stop_reason
     assert np.abs(BOX.point(refined.gains["bank"]) - OPTIMUM_Z).max() <= 0.005 + 1e-9
-    assert refined.j_opt == pytest.approx(2.0, abs=100 * 7 * 0.005**2)
-    assert bank.starts == 10 + 1 and bank.evaluations > 14
+    assert refined.j_opt == pytest.approx(2.0, abs=100 * 5 * 0.005**2)
+    assert bank.starts == 10 + 1 and bank.evaluations > 10
 
 
 def two_minima(z):
-    """A broad basin of floor 40 around (0.3, 0.3) in the first two coordinates, holding the
-    Ziegler-Nichols point (1/3, 1/3), and a narrow one of floor 0 around (0.85, 0.85), 8 %
-    of the box's area; the other five coordinates have their minimum at 0.5."""
+    """A broad basin of floor 40 around (0.45, 0.45) in the first two coordinates, holding the
+    Ziegler-Nichols point (0.5, 0.5), and a narrow one of floor 0 around (0.85, 0.85), 8 %
+    of the box's area; the other three coordinates have their minimum at 0.5."""
     z = np.atleast_2d(z)
     rest = 10.0 * ((z[:, 2:] - 0.5) ** 2).sum(axis=1)
-    broad = 40.0 + 100.0 * ((z[:, :2] - 0.3) ** 2).sum(axis=1)
+    broad = 40.0 + 100.0 * ((z[:, :2] - 0.45) ** 2).sum(axis=1)
     narrow = 4000.0 * ((z[:, :2] - 0.85) ** 2).sum(axis=1)
     return np.minimum(broad, narrow) + rest
 
@@ -201,16 +224,63 @@ def test_a_budget_stop_ends_in_the_broad_basin_and_the_refinement_does_not():
         return float(two_minima(z)[0])
 
     budget = pattern_search(cost, zn_point, cost(zn_point, 0), 0.05, 0.005, lambda j: 0.0, 30)
-    assert not budget.converged and budget.j > 40.0
-    assert np.abs(budget.z[:2] - 0.3).max() < 0.1
+    assert not budget.converged and budget.j >= 40.0
+    assert np.abs(budget.z[:2] - 0.45).max() < 0.1
     refined = _refine(AnalyticPlant(two_minima))
     assert refined.loops["bank"].converged
     assert refined.j_opt < 1.0
     assert np.abs(BOX.point(refined.gains["bank"])[:2] - 0.85).max() <= 0.005 + 1e-9
 
 
+class MisleadingPlant(AnalyticPlant):
+    """An analytic plant whose surrogate is not its simulator: ``surrogate(z)`` ranks the
+    box, ``cost(z)`` decides."""
+
+    def __init__(self, cost, surrogate):
+        super().__init__(cost)
+        self.surrogate = surrogate
+
+    def costs(self, gains):
+        z = np.array([BOX.point(Gains(*g)) for g in np.atleast_2d(gains["bank"])])
+        return {"bank": self.surrogate(z)}
+
+
+A, B = np.full(5, 0.2), np.full(5, 0.8)
+#: B's basin in the simulator, 0.075 from the surrogate's optimum there
+B_TRUE = B + np.array([0.075, 0, 0, 0, 0])
+
+
+def _basins(z):
+    """The simulator: a basin of floor 10 at A, one of floor 0 at `B_TRUE`; at the
+    surrogate's two optima it flies J 10 (A) and 11.25 (B), at any other point at least
+    0.1 from A (the candidates' spacing) and outside B's basin, 20 or more."""
+    z = np.atleast_2d(z)
+    return np.minimum(
+        10.0 + 1000.0 * ((z - A) ** 2).sum(axis=1), 2000.0 * ((z - B_TRUE) ** 2).sum(axis=1)
+    )
+
+
+def _surrogate_basins(z):
+    z = np.atleast_2d(z)
+    return np.minimum(10.0 * ((z - A) ** 2).sum(axis=1), 0.01 + 10.0 * ((z - B) ** 2).sum(axis=1))
+
+
+def test_the_jsbsim_stage_polishes_several_starts_where_the_surrogate_misranks():
+    """The surrogate ranks A first and the simulator flies A better at the candidates, but
+    B's basin is the lower one: polishing only the best point flown ends at A's floor, 10;
+    screening three starts finds B's, 0, and converges there."""
+    plant = MisleadingPlant(_basins, _surrogate_basins)
+    options = {"surrogate.candidates": 10}
+    one = _refine(plant, **options, **{"polish.starts": 1})
+    three = _refine(MisleadingPlant(_basins, _surrogate_basins), **options)
+    assert one.loops["bank"].converged and one.j_opt == pytest.approx(10.0, abs=0.05)
+    assert three.loops["bank"].converged and three.j_opt < 0.05
+    assert np.abs(BOX.point(three.gains["bank"]) - B_TRUE).max() <= 0.01
+    assert sum("start " in line for line in three.loops["bank"].log) == 3
+
+
 def test_the_refinement_is_reproducible_to_the_bit_and_depends_on_the_seed():
-    runs = [_refine(AnalyticPlant(two_minima), seed=s) for s in (7, 7, 8)]
+    runs = [_refine(AnalyticPlant(_bowl(OPTIMUM_Z, 2.0, 100.0)), seed=s) for s in (7, 7, 8)]
     first, again, other = ([r.loops["bank"].log, r.gains["bank"].as_dict()] for r in runs)
     assert first == again
     assert first[0] != other[0]

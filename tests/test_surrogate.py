@@ -10,7 +10,7 @@ from conftest import study_surrogate
 
 from msda.flight.gains import Gains
 from msda.flight.metrics import tracking_cost
-from msda.flight.search import distinct, multistart, pattern_search
+from msda.flight.search import directions, distinct, multistart, pattern_search
 from msda.flight.surrogate import KEPT, EngineCut, Integration
 
 
@@ -148,6 +148,26 @@ def test_multistart_reaches_a_known_minimum_from_every_start():
     starts = np.random.default_rng(0).uniform(size=(5, 7))
     result = multistart(_bowl(centre), starts, 0.1, 1e-4, 200, 1e-9)
     np.testing.assert_allclose(result.z, np.tile(centre, (5, 1)), atol=1e-3)
+
+
+def test_turned_polls_follow_a_valley_across_the_coordinates():
+    """J = 1000 (x - y)^2 + (x + y - 1)^2, a narrow valley along the diagonal with its
+    minimum at (0.5, 0.5). On its floor at (0.1, 0.1) every coordinate step of h > 1.6/1001
+    climbs the wall faster than it descends the floor (1000 h^2 + h^2 > 1.6 h), so a
+    coordinate poll at the last step, 0.005, fails there, 0.57 from the minimum; the turned
+    polls, led by the progress made, go down the floor and converge at the minimum."""
+
+    def valley(z):
+        x, y = z
+        return 1000.0 * (x - y) ** 2 + (x + y - 1.0) ** 2
+
+    z0 = np.array([0.1, 0.1])
+    assert all(valley(z0 + 0.005 * d) > valley(z0) for d in directions(2))
+    done = pattern_search(
+        lambda z, above: valley(z), z0, valley(z0), 0.05, 0.005, lambda j: 0.0, 10_000
+    )
+    assert done.converged and "orthogonal directions" in done.stop_reason
+    assert np.abs(done.z - 0.5).max() < 0.02 and done.j < 1e-3
 
 
 def test_distinct_keeps_the_best_of_each_cluster():

@@ -528,15 +528,17 @@ def _check_relays(states: dict, relay: dict) -> None:
 
 
 def _check_refine(refine: dict, record_hz: float) -> None:
-    """The identity filter must lie inside the lead-lag box (it is the Ziegler-Nichols
-    point), the surrogate's step must divide the record interval as the study's does, and
-    each pattern search's last poll step may not exceed its first."""
-    ll = refine["lead_lag"]
-    if not ll["min"] < 1.0 < ll["max"]:
+    """The Ziegler-Nichols gains must lie inside the gain range (they are a start), each
+    range must be one, the surrogate's step must divide the record interval as the study's
+    does, and each pattern search's last poll step may not exceed its first."""
+    gain_range, tau = refine["gain_range"], refine["time_constant_s"]
+    if not gain_range["min"] < 1.0 < gain_range["max"]:
         raise ConfigError(
-            f"tuning.refine.lead_lag: must satisfy min < 1 < max (1 is the identity filter), "
-            f"got {ll}"
+            "tuning.refine.gain_range: must satisfy min < 1 < max (1 x the Ziegler-Nichols "
+            f"gains is a start), got {gain_range}"
         )
+    if not tau["min"] < tau["max"]:
+        raise ConfigError(f"tuning.refine.time_constant_s: must satisfy min < max, got {tau}")
     _check_record_interval("tuning.refine.surrogate.dt_s", refine["surrogate"]["dt_s"], record_hz)
     for stage in ("surrogate", "polish"):
         spec = refine[stage]

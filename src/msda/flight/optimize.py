@@ -3,15 +3,17 @@
 
 For each loop, in `msda.flight.loops.TUNING_ORDER`, whose tracking error over the metric
 window is beyond its tolerance (config ``tuning.refine.tolerance_rms``, physical units), the
-loop's ``r = [kp, ki, kd, c1, c2, c3, c4]`` minimizes ``J = mean (y - y_set)^2`` over the
-flight, ``y`` the loop's measured quantity (bank angle for the bank loop: the study's J). A
-loop within tolerance keeps its gains, and the gains file says so. The gains are searched
-in a box (`Box`, `initial_box`): the PID magnitudes between zero and ``bound_factor`` times
-the Ziegler-Nichols gain (the plant's sign is kept from the relay), or, for a loop the relay
-could not tune, up to the gain that commands the effector's whole authority at an error of
-``fallback.full_authority_error``; the lead-lag coefficients between ``lead_lag.min`` and
-``lead_lag.max`` (``c1`` from zero), in coordinates normalized to [0, 1] (logarithmic for
-``c2..c4``).
+loop's controller minimizes ``J = mean (y - y_set)^2`` over the flight, ``y`` the loop's
+measured quantity (bank angle for the bank loop: the study's J). A loop within tolerance
+keeps its gains, and the gains file says so. The seven gains ``r = [kp, ki, kd, c1, c2, c3,
+c4]`` are searched through the five parameters that set the controller (`Box`): the PID
+magnitudes with the filter's static gain folded in and the filter's zero and pole time
+constants, each between ``gain_range.min`` and ``gain_range.max`` times its Ziegler-Nichols
+magnitude (the plant's sign kept from the relay) or, for a loop the relay could not tune,
+times the gain that commands the effector's whole authority at an error of
+``fallback.full_authority_error``, and the time constants within ``time_constant_s``; in
+logarithmic coordinates normalized to [0, 1] (`initial_box`). The gains files hold them as
+``r`` with ``c2 = c4 = 1``.
 
 Two stages (`msda.flight.search`):
 
@@ -22,17 +24,26 @@ Two stages (`msda.flight.search`):
    baseline geometry's optimum for the same state) are flown; the ``starts`` best distinct
    ones start pattern searches on the surrogate's J. An optimum within ``bound_margin`` of
    an upper bound widens that bound by ``widen_factor`` and the searches go on, at most
-   ``max_widenings`` times per loop; lower bounds are physical and stay.
+   ``max_widenings`` times per loop; a lower bound stays (a gain of a hundredth of
+   Ziegler-Nichols does nothing, a time constant of 0.01 s is beyond the actuators).
 2. **Local, in JSBSim at the study's step** (the flight that decides): the
-   ``surrogate.candidates`` best distinct surrogate optima, the current gains and the warm
-   start are flown, each flight stopped once it is ``abandon_factor`` times worse than the
-   best (an abandoned start); a pattern search polishes the best of them
-   (`msda.flight.search.pattern_search`), its polls tried in the order the surrogate
-   predicts, each flight stopped once it cannot beat the incumbent.
+   ``surrogate.candidates`` best distinct surrogate optima and the warm start are flown,
+   each flight stopped once it is ``abandon_factor`` times worse than the best (an
+   abandoned start). The ``polish.starts`` best distinct points flown, the current gains
+   among them, are each polished to a local optimum at the first poll step
+   ``polish.step``, and the lowest of those is polished on down to ``polish.step_min``
+   (`msda.flight.search.pattern_search`: polls along the gains and along turned
+   directions, tried in the order the surrogate predicts, each flight stopped once it
+   cannot beat the incumbent). The surrogate's J ranks JSBSim's poorly where the linear
+   model is not the aircraft (measured on baseline S4, rudder for bank with one engine out:
+   its three best optima depart in JSBSim within 4 s of the engine cut), so the JSBSim
+   stage chooses among several basins itself.
 
-**Convergence** is the polish's end: a poll at step ``polish.step_min`` that fails, i.e.
-every neighbour of the incumbent at that distance along any gain, inside the box, flown in
-JSBSim at the study's step and none lower by more than ``polish.decrease`` (relative). A
+**Convergence** is the last polish's end, and every screening polish's: a poll at step
+``polish.step_min`` along every gain and one along as many turned orthogonal directions
+that both fail, i.e. every neighbour of the incumbent at that distance, inside the box,
+flown in JSBSim at the study's step and none lower by more than ``polish.decrease``
+(relative) or the J of an RMS error of ``polish.resolution`` times the loop's tolerance. A
 search that spends its ``polish.max_flights`` first is not converged, and the gains file
 says so and why. For the yaw and airspeed loops a point counts only if it does not raise the
 bank J, so the result is never worse than Ziegler-Nichols.
@@ -48,7 +59,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from msda.flight.case import Case
-from msda.flight.gains import GAIN_NAMES, Gains
+from msda.flight.gains import Gains
 from msda.flight.loops import BANK, TUNING_ORDER, loop
 from msda.flight.metrics import tracking_cost, window_rms
 from msda.flight.search import distinct, multistart, pattern_search
@@ -75,6 +86,7 @@ class SurrogateSearch:
 class Polish:
     """The JSBSim stage's settings (config ``tuning.refine.polish``)."""
 
+    starts: int
     step: float
     step_min: float
     decrease: float
@@ -91,12 +103,13 @@ class RefineSettings:
     starts: int
     seed: int
     warm_start: bool
-    bound_factor: float
+    gain_range_min: float
+    gain_range_max: float
+    time_constant_min_s: float
+    time_constant_max_s: float
     bound_margin: float
     widen_factor: float
     max_widenings: int
-    lead_lag_min: float
-    lead_lag_max: float
     full_authority_error: Mapping[str, float]
     integral_time_s: float
     derivative_time_s: float
@@ -106,15 +119,18 @@ class RefineSettings:
 
     @classmethod
     def from_config(cls, refine: Mapping) -> RefineSettings:
-        """From the config's ``tuning.refine`` section (validated): its nested ``lead_lag``
-        and ``fallback`` entries flattened into the fields of those names."""
-        nested = ("lead_lag", "fallback", "surrogate", "polish")
+        """From the config's ``tuning.refine`` section (validated): its nested
+        ``gain_range``, ``time_constant_s`` and ``fallback`` entries flattened into the
+        fields of those names."""
+        nested = ("gain_range", "time_constant_s", "fallback", "surrogate", "polish")
         flat = {k: v for k, v in refine.items() if k not in nested}
         fallback = refine["fallback"]
         return cls(
             **flat,
-            lead_lag_min=refine["lead_lag"]["min"],
-            lead_lag_max=refine["lead_lag"]["max"],
+            gain_range_min=refine["gain_range"]["min"],
+            gain_range_max=refine["gain_range"]["max"],
+            time_constant_min_s=refine["time_constant_s"]["min"],
+            time_constant_max_s=refine["time_constant_s"]["max"],
             full_authority_error=dict(fallback["full_authority_error"]),
             integral_time_s=fallback["integral_time_s"],
             derivative_time_s=fallback["derivative_time_s"],
@@ -125,71 +141,94 @@ class RefineSettings:
 
 @dataclass(frozen=True)
 class Box:
-    """Bounds of one loop's ``r`` as magnitudes; the PID terms are ``sign * r``.
+    """Bounds of one loop's controller in its five effective parameters, searched in
+    logarithm.
 
-    ``lower`` and ``upper`` hold ``[kp, ki, kd, c1, c2, c3, c4]`` in the gains' units
-    (`msda.flight.gains.Gains`). The normalized coordinate is linear from zero for the
-    PID terms and ``c1`` and logarithmic for ``c2, c3, c4``, whose ratios set the filter's
-    gain and corner: the identity filter sits in the middle of a box symmetric in decades,
-    and a uniform draw is as likely to lead as to lag.
+    The seven gains ``[kp, ki, kd, c1, c2, c3, c4]`` hold two directions that change nothing:
+    the filter ``(c1 s + c2)/(c3 s + c4)`` is the same with all four scaled alike, and its
+    static gain ``c2/c4`` trades one for one against the PID's. The controller itself is
+    ``K_p + K_i/s + K_d s`` times ``(tau_z s + 1)/(tau_p s + 1)``: ``lower`` and ``upper``
+    hold the magnitudes ``[K_p, K_i, K_d, tau_z, tau_p]`` (the PID's units,
+    `msda.flight.gains.Gains`; seconds), and the PID terms are ``sign * K``. A normalized
+    coordinate is the logarithm of its parameter from ``lower`` (0) to ``upper`` (1): a step
+    is a ratio, so a valley toward larger gains is a straight line, and the identity filter
+    (``tau_z = tau_p``) sits on the diagonal of the last two.
     """
 
     lower: np.ndarray
     upper: np.ndarray
     sign: float
 
-    #: Coordinates searched in logarithm: c2, c3, c4.
-    LOG = np.array([False, False, False, False, True, True, True])
+    #: The searched parameters, in the order of ``lower``, ``upper`` and a point's axis.
+    NAMES = ("kp", "ki", "kd", "tau_zero_s", "tau_pole_s")
+
+    def __post_init__(self):
+        if not (np.all(self.lower > 0.0) and np.all(self.upper > self.lower)):
+            raise ValueError(f"a box needs 0 < lower < upper, got {self.lower}, {self.upper}")
+
+    @property
+    def dimension(self) -> int:
+        return len(self.NAMES)
 
     def values(self, z: np.ndarray) -> np.ndarray:
-        """The magnitudes at normalized points ``z`` (each coordinate in [0, 1]; the last
-        axis is the gain)."""
-        z = np.asarray(z, float)
-        linear = self.lower + z * (self.upper - self.lower)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            logarithmic = self.lower * (self.upper / self.lower) ** z
-        return np.where(self.LOG, logarithmic, linear)
+        """The magnitudes at normalized points ``z`` (the last axis is the parameter)."""
+        return self.lower * (self.upper / self.lower) ** np.asarray(z, float)
 
     def signed(self, z: np.ndarray) -> np.ndarray:
-        """The gains ``[kp ... c4]`` at normalized points ``z`` (the plant's sign on PID)."""
-        return self.values(z) * np.array([self.sign] * 3 + [1.0] * 4)
+        """The gains ``[kp, ki, kd, c1, c2, c3, c4]`` at normalized points ``z``: the
+        plant's sign on the PID terms, the filter as ``(tau_z s + 1)/(tau_p s + 1)``."""
+        v = self.values(z)
+        one = np.ones(v.shape[:-1] + (1,))
+        return np.concatenate([self.sign * v[..., :3], v[..., 3:4], one, v[..., 4:5], one], -1)
 
     def gains(self, z: np.ndarray) -> Gains:
         """The controller at normalized point ``z``."""
         return Gains(*(float(v) for v in self.signed(z)))
 
+    def magnitudes(self, gains: Gains) -> np.ndarray:
+        """``[K_p, K_i, K_d, tau_z, tau_p]`` of ``gains``; an unused filter is the identity,
+        at the middle of the time constants' range."""
+        pid = np.abs([gains.kp, gains.ki, gains.kd])
+        if not gains.uses_lead_lag:
+            tau = math.sqrt(self.lower[3] * self.upper[3])
+            return np.array([*pid, tau, tau])
+        return np.array([*(pid * gains.c2 / gains.c4), gains.c1 / gains.c2, gains.c3 / gains.c4])
+
     def point(self, gains: Gains) -> np.ndarray:
-        """The normalized point of ``gains`` (PID magnitudes; an unused filter is identity)."""
-        c = (gains.c1, gains.c2, gains.c3, gains.c4) if gains.uses_lead_lag else (1.0,) * 4
-        x = np.array([abs(gains.kp), abs(gains.ki), abs(gains.kd), *c])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            logarithmic = np.log(x / self.lower) / np.log(self.upper / self.lower)
-        return np.where(self.LOG, logarithmic, (x - self.lower) / (self.upper - self.lower))
+        """The normalized point of ``gains``; a zero magnitude maps to 0, the lower bound."""
+        x = self.magnitudes(gains)
+        with np.errstate(divide="ignore"):
+            z = np.log(x / self.lower) / np.log(self.upper / self.lower)
+        return np.where(x > 0.0, z, 0.0)
 
     def widened(self, at_upper: np.ndarray, factor: float) -> Box:
         """This box with the flagged upper bounds multiplied by ``factor``."""
         return Box(self.lower, np.where(at_upper, factor * self.upper, self.upper), self.sign)
 
     def holding(self, gains: Gains, factor: float) -> Box:
-        """This box, its upper bounds raised where needed to hold ``gains`` inside."""
-        x = self.values(self.point(gains))
-        return Box(self.lower, np.where(x > self.upper, factor * x, self.upper), self.sign)
+        """This box, its bounds moved out by ``factor`` beyond ``gains`` where needed to hold
+        them inside."""
+        x = self.magnitudes(gains)
+        lower = np.where((x > 0.0) & (x < self.lower), x / factor, self.lower)
+        return Box(lower, np.where(x > self.upper, factor * x, self.upper), self.sign)
 
 
 def initial_box(tuned: TunedLoop, authority: dict[str, float], settings: RefineSettings) -> Box:
     """The search box of one loop, from its Ziegler-Nichols result or, where the relay found
     no ultimate point, from the effector's authority (see the module docstring)."""
-    ll_min, ll_max = settings.lead_lag_min, settings.lead_lag_max
-    lower = np.array([0.0, 0.0, 0.0, 0.0, ll_min, ll_min, ll_min])
     if tuned.relay is not None and tuned.relay.oscillated:
         g = tuned.gains
-        pid = settings.bound_factor * np.abs([g.kp, g.ki, g.kd])
+        reference = np.abs([g.kp, g.ki, g.kd])
         sign = tuned.relay.sign
     else:
         kp = authority[tuned.effector] / settings.full_authority_error[tuned.loop]
-        pid = np.array([kp, kp / settings.integral_time_s, kp * settings.derivative_time_s])
+        reference = np.array([kp, kp / settings.integral_time_s, kp * settings.derivative_time_s])
         sign = loop(tuned.loop).expected_sign[tuned.effector]
-    upper = np.concatenate([pid, [ll_max] * 4])
+    if not np.all(reference > 0.0):
+        raise ValueError(f"{tuned.loop}: a box needs nonzero reference gains, got {reference}")
+    tau = [settings.time_constant_min_s, settings.time_constant_max_s]
+    lower = np.array([*(settings.gain_range_min * reference), tau[0], tau[0]])
+    upper = np.array([*(settings.gain_range_max * reference), tau[1], tau[1]])
     return Box(lower, upper, sign)
 
 
@@ -358,7 +397,7 @@ def refine_loop(
         else:
             box = box.holding(warm, settings.widen_factor)
             extra = [box.point(gains[name]), box.point(warm)]
-    screen = np.vstack([rng.uniform(size=(s.screen_points, len(GAIN_NAMES))), *extra])
+    screen = np.vstack([rng.uniform(size=(s.screen_points, box.dimension)), *extra])
     screen = np.clip(screen, 0.0, 1.0)
     j_screen = sur_cost(screen)
     chosen = distinct(
@@ -389,7 +428,8 @@ def refine_loop(
     def feasible(flight) -> bool:
         return name == BANK or flights.cost(flight.history, BANK) <= bank_limit
 
-    best_z, best_j = box.point(gains[name]), current_j
+    flown_z, flown_j = [box.point(gains[name])], [current_j]
+    best_j = current_j
     picks = distinct(search.z, search.j, s.candidates, s.distinct)
     candidates = [("surrogate", search.z[i]) for i in picks]
     if warm is not None:
@@ -407,9 +447,11 @@ def refine_loop(
             + ("" if feasible(flight) else ", raises the bank J")
             + f" at {box.gains(z)}"
         )
-        if feasible(flight) and j < best_j:
-            best_z, best_j = np.clip(z, 0.0, 1.0), j
-    account.j_surrogate = float(sur_cost(best_z[None])[0])
+        if feasible(flight):
+            flown_z.append(np.clip(z, 0.0, 1.0))
+            flown_j.append(j)
+            best_j = min(best_j, j)
+    flown_z, flown_j = np.array(flown_z), np.array(flown_j)
 
     def jsbsim_cost(z: np.ndarray, above: float) -> float:
         flight = flights.fly(trial(z), name, above)
@@ -440,35 +482,60 @@ def refine_loop(
     def lower(j: float) -> float:
         return max(p.decrease * j, floor)
 
-    budget = p.max_flights - account.evaluations
-    step = p.step
-    while True:
+    def polish(z: np.ndarray, j: float, step: float, step_min: float, label: str):
         result = pattern_search(
-            jsbsim_cost, best_z, best_j, step, p.step_min, lower, budget, order, search
+            jsbsim_cost,
+            z,
+            j,
+            step,
+            step_min,
+            lower,
+            p.max_flights - account.evaluations,
+            order,
+            search,
+            seed=int(rng.integers(2**32)),
         )
         account.evaluations += result.evaluations
-        budget -= result.evaluations
-        best_z, best_j = result.z, result.j
         log.append(
-            f"{name}: polish: J {result.j:.6g} after {result.evaluations} flights, "
+            f"{name}: {label}: J {j:.6g} -> {result.j:.6g} after {result.evaluations} flights, "
             f"{result.polls} polls, {result.searches} surrogate steps; {result.stop_reason}"
         )
+        return result
+
+    # the best distinct points flown, the current gains among them, each polished to a local
+    # optimum at the first step; the lowest of those is polished on to the last step
+    chosen = distinct(flown_z, flown_j, p.starts, s.distinct)
+    screened = [
+        polish(flown_z[i], float(flown_j[i]), p.step, p.step, f"start {k + 1}/{len(chosen)}")
+        for k, i in enumerate(chosen)
+    ]
+    unfinished = [r for r in screened if not r.converged]
+    result = min(screened, key=lambda r: r.j)
+    if not unfinished:
+        result = polish(result.z, result.j, p.step / 2.0, p.step_min, "polish")
+        unfinished = [] if result.converged else [result]
+    best_z, best_j = result.z, result.j
+    while not unfinished and account.widenings < settings.max_widenings:
         at_upper = best_z > 1.0 - settings.bound_margin
-        if not (result.converged and at_upper.any() and account.widenings < settings.max_widenings):
+        if not at_upper.any():
             break
         account.widenings += 1
         wider = box.widened(at_upper, settings.widen_factor)
-        bounds = [GAIN_NAMES[i] for i in np.flatnonzero(at_upper)]
+        bounds = [Box.NAMES[i] for i in np.flatnonzero(at_upper)]
         log.append(
             f"{name}: optimum on upper bound(s) {bounds}, widened x{settings.widen_factor:g} "
             f"({account.widenings}/{settings.max_widenings})"
         )
         best_z = wider.point(box.gains(best_z))
         box = wider
-        # certified at the smallest step along every other gain: polish on from there
-        step = p.step_min
-    account.converged = result.converged
-    account.stop_reason = result.stop_reason
+        # certified at the smallest step along every other direction: polish on from there
+        result = polish(best_z, best_j, p.step_min, p.step_min, "polish in the widened box")
+        best_z, best_j = result.z, result.j
+        if not result.converged:
+            unfinished = [result]
+    account.j_surrogate = float(sur_cost(best_z[None])[0])
+    account.converged = not unfinished
+    account.stop_reason = (unfinished or [result])[0].stop_reason
     account.poll_step = result.step
     return {**gains, name: box.gains(best_z)}, best_j
 

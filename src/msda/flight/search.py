@@ -3,15 +3,16 @@
 points at a time (the surrogate's), and a pattern search on an expensive cost evaluated one
 point at a time (JSBSim's), whose end is a convergence test a budget cannot pass.
 
-Both are coordinate pattern searches (generalized pattern search, Torczon 1997; with bounds,
-Lewis and Torczon 1999): from a point, try a step of size ``h`` along each coordinate in
-both directions (the poll), keep a step that lowers the cost, and halve ``h`` when none
-does. A poll that fails is evidence of a minimum: no point of the mesh around the
-incumbent, at distance ``h`` along any coordinate and inside the box, is lower. At the
-smallest step this is the test `pattern_search` ends on: the incumbent is a local minimum
-of the cost at resolution ``h_min``, the discrete form of first-order optimality in the
-box, and it needs the cost itself at all ``2n`` neighbours, so a search that runs out of
-evaluations first does not pass it. It asks nothing of the cost's smoothness: saturation,
+Both are pattern searches (generalized pattern search, Torczon 1997; with bounds, Lewis
+and Torczon 1999): from a point, try a step of size ``h`` along each of ``n`` directions
+in both senses (the poll), keep a step that lowers the cost, and halve ``h`` when none
+does. A poll that fails is evidence of a minimum: no point around the incumbent, at
+distance ``h`` along any of its directions and inside the box, is lower. At the smallest
+step this is the test `pattern_search` ends on, with two sets of directions, the
+coordinates and ``n`` turned ones: the incumbent is a local minimum of the cost at
+resolution ``h_min``, the discrete form of first-order optimality in the box, and it needs
+the cost itself at all ``4n`` neighbours, so a search that runs out of evaluations first
+does not pass it. It asks nothing of the cost's smoothness: saturation,
 departures and stopped flights make the JSBSim cost non-smooth, where a gradient or a
 trust region that shrinks because its model is wrong says nothing about optimality.
 """
@@ -31,6 +32,18 @@ def directions(n: int) -> np.ndarray:
     """The 2n coordinate directions, +e_i then -e_i (a positive spanning set that conforms
     to the box's faces, as bound constraints need)."""
     return np.vstack([np.eye(n), -np.eye(n)])
+
+
+def rotation(rng: np.random.Generator, n: int, lead: np.ndarray | None = None) -> np.ndarray:
+    """``n`` orthonormal directions (the rows): random, uniform over rotations and
+    reflections (the QR of a Gaussian matrix, its signs fixed as Mezzadri 2007 shows), or,
+    with a nonzero ``lead``, ``lead``'s direction first and random ones orthogonal to it
+    (Rosenbrock's 1960 rotation of the search directions onto the progress made)."""
+    m = rng.standard_normal((n, n))
+    if lead is not None and np.linalg.norm(lead) > 0.0:
+        m[:, 0] = lead
+    q, r = np.linalg.qr(m)
+    return (q * np.sign(np.diag(r))).T
 
 
 def distinct(points: np.ndarray, costs: np.ndarray, count: int, distance: float) -> np.ndarray:
@@ -197,71 +210,86 @@ def pattern_search(
     max_evaluations: int,
     order: Callable[[np.ndarray], np.ndarray] | None = None,
     search: SearchStep | None = None,
+    seed: int = 0,
 ) -> PatternResult:
     """A pattern search with opportunistic polls, from ``z0`` whose cost ``j0`` is known.
 
     ``cost(z, above)`` is the cost at ``z``; it may stop as soon as the cost is proven above
     ``above`` and return ``inf``. A point is better than the incumbent's ``j`` when its cost
-    is below ``j - decrease(j)``. A poll tries the feasible neighbours of the incumbent at
-    the current step, the direction that succeeded last first, then in the order
-    ``order(points)`` gave at the step's first poll (lowest predicted first), and moves to
-    the first better one; after a move it also tries the move repeated, doubled each time
-    it pays (Hooke and Jeeves' pattern move, 1961, as a line search), which follows a valley
-    at no cost to the guarantees. The poll step itself never grows: every growth would cost
-    failed polls to come down again to ``step_min``. A poll that
-    fails is complete: every feasible neighbour was flown. Then ``search``, if given,
-    proposes one more point from the poll (a search step: it can only help, the poll alone
-    decides convergence, Booker et al. 1999); else the step halves. A failed poll at
-    ``step_min`` whose search step fails too ends the search converged; ``max_evaluations``
-    spent first ends it unconverged.
+    is below ``j - decrease(j)``. A poll tries the neighbours of the incumbent at the
+    current step along ``n`` orthogonal directions and their opposites, in the order
+    ``order(points)`` gives (lowest predicted first), and moves to the first better one;
+    after a move it also tries the move repeated, doubled each time it pays (Hooke and
+    Jeeves' pattern move, 1961, as a line search). Above ``step_min`` every poll turns its
+    directions (`rotation`: the first along the progress of the last ``2n`` moves, the
+    others random from a generator seeded by ``seed``), each neighbour projected onto the
+    box: a valley that runs across the coordinates, where a coordinate poll finds no descent
+    at its step and halves it until it creeps along in steps of the valley's width, has a
+    turned direction that follows it (Rosenbrock 1960; the dense directions of mesh adaptive
+    direct search, Audet and Dennis 2006). The poll step itself never grows:
+    every growth would cost failed polls to come down again to ``step_min``. A poll that
+    fails is complete: every neighbour was flown. After a failed coordinate poll,
+    ``search``, if given, proposes one more point from it (a search step: it can only help,
+    the poll alone decides convergence, Booker et al. 1999); else the step halves. At
+    ``step_min`` the coordinate poll comes first (its directions conform to the box's faces,
+    as bound constraints need: Lewis and Torczon 1999), then one turned poll: when both
+    fail, with the search step, the search ends converged; ``max_evaluations`` spent first
+    ends it unconverged.
     """
     z, j = np.array(z0, float), float(j0)
     h = step
-    dirs = directions(z.size)
+    n = z.size
     evaluations = polls = searches = 0
-    last: int | None = None
-    ranking: list[int] | None = None
+    rng = np.random.default_rng(seed)
+    coordinate_failed = False
+    path = [z]  # the incumbents so far: the last 2n moves set the turned polls' lead
+
+    def evaluate(point: np.ndarray, above: float) -> float:
+        nonlocal evaluations
+        evaluations += 1
+        return cost(point, above)
+
+    def result(converged: bool, reason: str) -> PatternResult:
+        return PatternResult(z, j, converged, reason, h, evaluations, polls, searches)
 
     def spent() -> PatternResult:
-        return PatternResult(
-            z,
-            j,
-            False,
-            f"flight budget ({max_evaluations}) spent at poll step {h:g}",
-            h,
-            evaluations,
-            polls,
-            searches,
-        )
+        return result(False, f"flight budget ({max_evaluations}) spent at poll step {h:g}")
 
     def inside(point: np.ndarray) -> bool:
         return bool(((point >= -1e-12) & (point <= 1.0 + 1e-12)).all())
 
     while True:
+        if not np.array_equal(path[-1], z):
+            path.append(z)
+        # above the last step every poll turns its directions; at the last step the
+        # coordinate poll comes first, then one turned poll: convergence needs both to fail
+        last_step = h <= step_min * (1.0 + 1e-9)
+        turned = not last_step or coordinate_failed
+        lead = z - path[max(0, len(path) - 1 - 2 * n)]
+        basis = rotation(rng, n, lead) if turned else np.eye(n)
+        dirs = np.vstack([basis, -basis])
         trial = z[None, :] + h * dirs
-        feasible = [d for d in range(len(dirs)) if inside(trial[d])]
-        trial = np.clip(trial, 0.0, 1.0)
-        if ranking is None:
-            ranking = list(range(len(dirs)))
-            if order is not None and feasible:
-                ranking = [feasible[i] for i in order(trial[feasible])]
-        sequence = [d for d in ranking if d in feasible]
-        sequence += [d for d in feasible if d not in sequence]
-        if last is not None and last in sequence:
-            sequence.remove(last)
-            sequence.insert(0, last)
+        if turned:  # projected onto the box, as long as it still moves
+            trial = np.clip(trial, 0.0, 1.0)
+            feasible = [d for d in range(len(dirs)) if np.abs(trial[d] - z).max() > 1e-15]
+        else:
+            feasible = [d for d in range(len(dirs)) if inside(trial[d])]
+            trial = np.clip(trial, 0.0, 1.0)
+        sequence = list(feasible)
+        if order is not None and feasible:
+            sequence = [feasible[i] for i in order(trial[feasible])]
         costs = np.full(len(dirs), np.inf)
         target = j - decrease(j)
         moved = False
         for d in sequence:
             if evaluations >= max_evaluations:
                 return spent()
-            costs[d] = cost(trial[d], target)
-            evaluations += 1
+            costs[d] = evaluate(trial[d], target)
             if costs[d] < target:
-                start, z, j, last, moved = z, trial[d], float(costs[d]), d, True
+                start, z, j, moved = z, trial[d], float(costs[d]), True
                 break
         if moved:
+            coordinate_failed = False
             # the pattern move: the displacement again, doubled each time it pays
             reach = z - start
             while evaluations < max_evaluations:
@@ -269,39 +297,32 @@ def pattern_search(
                 if not inside(ahead):
                     break
                 target = j - decrease(j)
-                ja = cost(ahead, target)
-                evaluations += 1
+                ja = evaluate(ahead, target)
                 if not ja < target:
                     break
                 z, j, reach = ahead, float(ja), 2.0 * reach
             continue
         polls += 1
-        last = None
-        if search is not None:
+        if search is not None and not turned:
             proposal = search(z, j, trial, costs, h)
             if proposal is not None:
                 if evaluations >= max_evaluations:
                     return spent()
-                jp = cost(proposal, target)
-                evaluations += 1
+                jp = evaluate(proposal, target)
                 if jp < target:
                     z, j = np.asarray(proposal, float), jp
                     searches += 1
                     continue
-        if h <= step_min * (1.0 + 1e-9):
-            return PatternResult(
-                z,
-                j,
+        if last_step and not turned:
+            coordinate_failed = True
+            continue
+        if last_step:
+            return result(
                 True,
-                f"converged: no step of {h:g} along any gain lowers J by more than "
-                f"{decrease(j):.3g} ({int(len(feasible))} neighbours flown)",
-                h,
-                evaluations,
-                polls,
-                searches,
+                f"converged: no step of {h:g} along any gain or any of {n} other orthogonal "
+                f"directions lowers J by more than {decrease(j):.3g}",
             )
         h = max(h / 2.0, step_min)
-        ranking = None
 
 
 def unit_distance(a: np.ndarray, b: np.ndarray) -> float:
