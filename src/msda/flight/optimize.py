@@ -429,13 +429,12 @@ def refine_loop(
         return name == BANK or flights.cost(flight.history, BANK) <= bank_limit
 
     flown_z, flown_j = [box.point(gains[name])], [current_j]
-    best_j = current_j
     picks = distinct(search.z, search.j, s.candidates, s.distinct)
     candidates = [("surrogate", search.z[i]) for i in picks]
     if warm is not None:
         candidates.append(("warm", box.point(warm)))
     for label, z in candidates:
-        flight = flights.fly(trial(z), name, settings.abandon_factor * best_j)
+        flight = flights.fly(trial(z), name, settings.abandon_factor * min(flown_j))
         account.evaluations += 1
         j = flights.cost(flight.history, name)
         if flight.stopped_early:
@@ -450,7 +449,6 @@ def refine_loop(
         if feasible(flight):
             flown_z.append(np.clip(z, 0.0, 1.0))
             flown_j.append(j)
-            best_j = min(best_j, j)
     flown_z, flown_j = np.array(flown_z), np.array(flown_j)
 
     def jsbsim_cost(z: np.ndarray, above: float) -> float:
