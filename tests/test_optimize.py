@@ -203,6 +203,23 @@ def test_refinement_converges_on_a_known_interior_optimum():
     assert bank.starts == 10 + 1 and bank.evaluations > 10
 
 
+def test_an_optimum_past_an_upper_bound_widens_it_and_converges_inside():
+    """J = 100 |z - z*|^2 with z*'s K_p at 1.04 of the box (K_p = 145, past the upper bound
+    100): without widening the search ends on the bound; widened once by 2 (to 200) it
+    converges at z*, its K_p within a poll step (0.005, a ratio of 1.05)."""
+    beyond = OPTIMUM_Z.copy()
+    beyond[0] = 1.04
+    kp_star = BOX.values(beyond)[0]
+    on_bound = _refine(AnalyticPlant(_bowl(beyond, scale=100.0)))
+    assert on_bound.loops["bank"].widenings == 0
+    assert abs(on_bound.gains["bank"].kp) == pytest.approx(BOX.upper[0], rel=1e-9)
+    widened = _refine(AnalyticPlant(_bowl(beyond, scale=100.0)), max_widenings=1)
+    bank = widened.loops["bank"]
+    assert bank.widenings == 1 and bank.converged
+    assert abs(widened.gains["bank"].kp) == pytest.approx(kp_star, rel=0.05)
+    assert np.abs(BOX.point(widened.gains["bank"])[1:] - OPTIMUM_Z[1:]).max() <= 0.005 + 1e-9
+
+
 def two_minima(z):
     """A broad basin of floor 40 around (0.45, 0.45) in the first two coordinates, holding the
     Ziegler-Nichols point (0.5, 0.5), and a narrow one of floor 0 around (0.85, 0.85), 8 %

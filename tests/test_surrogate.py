@@ -170,6 +170,36 @@ def test_turned_polls_follow_a_valley_across_the_coordinates():
     assert np.abs(done.z - 0.5).max() < 0.02 and done.j < 1e-3
 
 
+def test_the_poll_step_grows_while_the_descent_outruns_it():
+    """J = 50 (y - x^2)^2 + (x - 0.8)^2, a curved valley with its minimum at (0.8, 0.64),
+    searched from (0.1, 0.01) at the last step 0.001 (as the polish of a widened box
+    starts): the pattern move pays only until the valley bends, so a step that cannot grow
+    creeps 0.7 along the floor in steps of 0.001, over a thousand evaluations; grown while
+    its pattern moves pay it gets there in a few hundred, and both converge at the minimum."""
+
+    def valley(z):
+        x, y = z
+        return 50.0 * (y - x * x) ** 2 + (x - 0.8) ** 2
+
+    z0 = np.array([0.1, 0.01])
+    runs = {
+        grow: pattern_search(
+            lambda z, above: valley(z),
+            z0,
+            valley(z0),
+            0.001,
+            0.001,
+            lambda j: 0.0,
+            5000,
+            step_max=grow,
+        )
+        for grow in (0.001, 0.064)
+    }
+    for done in runs.values():
+        assert done.converged and np.abs(done.z - [0.8, 0.64]).max() < 0.01
+    assert runs[0.001].evaluations > 1000 and runs[0.064].evaluations < 300
+
+
 def test_distinct_keeps_the_best_of_each_cluster():
     points = np.array([[0.0, 0.0], [0.01, 0.0], [0.5, 0.5], [0.52, 0.5], [1.0, 1.0]])
     costs = np.array([3.0, 1.0, 2.0, 5.0, np.inf])

@@ -22,10 +22,7 @@ Two stages (`msda.flight.search`):
    ``surrogate.screen_points`` points drawn uniformly in the box (a generator seeded from
    the config's seed and the case's name) and the current gains and the warm start (the
    baseline geometry's optimum for the same state) are flown; the ``starts`` best distinct
-   ones start pattern searches on the surrogate's J. An optimum within ``bound_margin`` of
-   an upper bound widens that bound by ``widen_factor`` and the searches go on, at most
-   ``max_widenings`` times per loop; a lower bound stays (a gain of a hundredth of
-   Ziegler-Nichols does nothing, a time constant of 0.01 s is beyond the actuators).
+   ones start pattern searches on the surrogate's J.
 2. **Local, in JSBSim at the study's step** (the flight that decides): the
    ``surrogate.candidates`` best distinct surrogate optima and the warm start are flown,
    each flight stopped once it is ``abandon_factor`` times worse than the best (an
@@ -34,7 +31,12 @@ Two stages (`msda.flight.search`):
    ``polish.step``, and the lowest of those is polished on down to ``polish.step_min``
    (`msda.flight.search.pattern_search`: polls along the gains and along turned
    directions, tried in the order the surrogate predicts, each flight stopped once it
-   cannot beat the incumbent). The surrogate's J ranks JSBSim's poorly where the linear
+   cannot beat the incumbent, the step growing back up to ``polish.step`` while the
+   descent outruns it). An optimum within ``bound_margin`` of an upper bound widens that bound by
+   ``widen_factor`` and its polish goes on at the step it reached, at most
+   ``max_widenings`` times per loop, before the last step; a lower bound stays (a gain of a
+   hundredth of Ziegler-Nichols does nothing, a time constant of 0.01 s is beyond the
+   actuators). The surrogate's J ranks JSBSim's poorly where the linear
    model is not the aircraft (measured on baseline S4, rudder for bank with one engine out:
    its three best optima depart in JSBSim within 4 s of the engine cut), so the JSBSim
    stage chooses among several basins itself.
@@ -492,6 +494,7 @@ def refine_loop(
             order,
             search,
             seed=int(rng.integers(2**32)),
+            step_max=p.step,
         )
         account.evaluations += result.evaluations
         log.append(
@@ -501,7 +504,9 @@ def refine_loop(
         return result
 
     # the best distinct points flown, the current gains among them, each polished to a local
-    # optimum at the first step; the lowest of those is polished on to the last step
+    # optimum at the first step; the lowest of those is polished on to the last step. An
+    # optimum on an upper bound widens it first, at the step it was reached at, so the last
+    # step is spent once, where the optimum ends
     chosen = distinct(flown_z, flown_j, p.starts, s.distinct)
     screened = [
         polish(flown_z[i], float(flown_j[i]), p.step, p.step, f"start {k + 1}/{len(chosen)}")
@@ -509,28 +514,29 @@ def refine_loop(
     ]
     unfinished = [r for r in screened if not r.converged]
     result = min(screened, key=lambda r: r.j)
-    if not unfinished:
-        result = polish(result.z, result.j, p.step / 2.0, p.step_min, "polish")
-        unfinished = [] if result.converged else [result]
-    best_z, best_j = result.z, result.j
-    while not unfinished and account.widenings < settings.max_widenings:
-        at_upper = best_z > 1.0 - settings.bound_margin
-        if not at_upper.any():
+    finished = False
+    while not unfinished:
+        at_upper = result.z > 1.0 - settings.bound_margin
+        if at_upper.any() and account.widenings < settings.max_widenings:
+            account.widenings += 1
+            wider = box.widened(at_upper, settings.widen_factor)
+            bounds = [Box.NAMES[i] for i in np.flatnonzero(at_upper)]
+            log.append(
+                f"{name}: optimum on upper bound(s) {bounds}, widened "
+                f"x{settings.widen_factor:g} ({account.widenings}/{settings.max_widenings})"
+            )
+            z, box = wider.point(box.gains(result.z)), wider
+            # certified at its step along every other direction: polish on from there
+            step = p.step_min if finished else p.step
+            result = polish(z, result.j, step, step, "polish in the widened box")
+        elif finished:
             break
-        account.widenings += 1
-        wider = box.widened(at_upper, settings.widen_factor)
-        bounds = [Box.NAMES[i] for i in np.flatnonzero(at_upper)]
-        log.append(
-            f"{name}: optimum on upper bound(s) {bounds}, widened x{settings.widen_factor:g} "
-            f"({account.widenings}/{settings.max_widenings})"
-        )
-        best_z = wider.point(box.gains(best_z))
-        box = wider
-        # certified at the smallest step along every other direction: polish on from there
-        result = polish(best_z, best_j, p.step_min, p.step_min, "polish in the widened box")
-        best_z, best_j = result.z, result.j
+        else:
+            result = polish(result.z, result.j, p.step / 2.0, p.step_min, "polish")
+            finished = True
         if not result.converged:
             unfinished = [result]
+    best_z, best_j = result.z, result.j
     account.j_surrogate = float(sur_cost(best_z[None])[0])
     account.converged = not unfinished
     account.stop_reason = (unfinished or [result])[0].stop_reason

@@ -211,6 +211,7 @@ def pattern_search(
     order: Callable[[np.ndarray], np.ndarray] | None = None,
     search: SearchStep | None = None,
     seed: int = 0,
+    step_max: float | None = None,
 ) -> PatternResult:
     """A pattern search with opportunistic polls, from ``z0`` whose cost ``j0`` is known.
 
@@ -226,9 +227,13 @@ def pattern_search(
     box: a valley that runs across the coordinates, where a coordinate poll finds no descent
     at its step and halves it until it creeps along in steps of the valley's width, has a
     turned direction that follows it (Rosenbrock 1960; the dense directions of mesh adaptive
-    direct search, Audet and Dennis 2006). The poll step itself never grows:
-    every growth would cost failed polls to come down again to ``step_min``. A poll that
-    fails is complete: every neighbour was flown. After a failed coordinate poll,
+    direct search, Audet and Dennis 2006). The poll step doubles, up to ``step_max`` (default
+    ``step``), after a move whose pattern move paid too: the descent goes on at least twice
+    as far as the step, so the step is too small for it (the mesh's coarsening on success
+    of Audet and Dennis 2006); measured on the refinement, a search that reached the last
+    step far from its optimum, or began there in a widened box, otherwise crept the rest of
+    the way at that step and spent its budget. A poll that fails is complete: every
+    neighbour was flown. After a failed coordinate poll,
     ``search``, if given, proposes one more point from it (a search step: it can only help,
     the poll alone decides convergence, Booker et al. 1999); else the step halves. At
     ``step_min`` the coordinate poll comes first (its directions conform to the box's faces,
@@ -238,6 +243,7 @@ def pattern_search(
     """
     z, j = np.array(z0, float), float(j0)
     h = step
+    h_max = max(step if step_max is None else step_max, step)
     n = z.size
     evaluations = polls = searches = 0
     rng = np.random.default_rng(seed)
@@ -292,6 +298,7 @@ def pattern_search(
             coordinate_failed = False
             # the pattern move: the displacement again, doubled each time it pays
             reach = z - start
+            paid = False
             while evaluations < max_evaluations:
                 ahead = z + reach
                 if not inside(ahead):
@@ -300,7 +307,9 @@ def pattern_search(
                 ja = evaluate(ahead, target)
                 if not ja < target:
                     break
-                z, j, reach = ahead, float(ja), 2.0 * reach
+                z, j, reach, paid = ahead, float(ja), 2.0 * reach, True
+            if paid:
+                h = min(2.0 * h, h_max)
             continue
         polls += 1
         if search is not None and not turned:
