@@ -49,7 +49,6 @@ def doubled(refine: dict) -> dict:
     s, p = out["surrogate"], out["polish"]
     s["screen_points"] *= 2
     s["max_passes"] *= 2
-    s["search_passes"] *= 2
     s["candidates"] *= 2
     p["starts"] *= 2
     for key in ("step_min", "decrease", "resolution"):

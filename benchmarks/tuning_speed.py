@@ -6,13 +6,14 @@ config/: first everything the tune jobs need (every trim, not timed), then every
 only reads a finished study's results folder (its wall time is then not known).
 
 From each tune job's timing record beside its log (``results/logs/tune/<geometry>/<state>
-.timing.json``: flights flown, seconds stepping JSBSim, seconds inside the script; timings
-stay out of the gains tables, which are the same bytes for the same config), each gains
-table's rows (searched loops, converged ones, surrogate flights) and Snakemake's
-`benchmark:` files (each job's wall and CPU time) it prints evaluations per second,
-evaluations per case, the share of time inside JSBSim, the rest by cause, the share of
-searched loops that converged (target 95 %) and the sums per state (target: 480 s of job
-time). Every figure the README's "Tuning speed" paragraph quotes is one of these lines.
+.timing.json``: flights flown, seconds stepping JSBSim, seconds in the surrogate's batched
+flights, seconds inside the script; timings stay out of the gains tables, which are the
+same bytes for the same config), each gains table's rows (searched loops, converged ones,
+surrogate flights) and Snakemake's `benchmark:` files (each job's wall and CPU time) it
+prints evaluations per second, evaluations per case, the share of time inside JSBSim, the
+rest by cause, the share of searched loops that converged (target 95 %) and the sums per
+state (target: 480 s of job time). Every figure the README's "Tuning speed" paragraph
+quotes is one of these lines.
 
     .venv/bin/python benchmarks/tuning_speed.py [--results results] [--cores 2]
 """
@@ -20,6 +21,7 @@ time). Every figure the README's "Tuning speed" paragraph quotes is one of these
 from __future__ import annotations
 
 import argparse
+import math
 import subprocess
 import sys
 import tempfile
@@ -84,6 +86,8 @@ def main() -> None:
                 "state": path.stem,
                 "flights": timing["flights"],
                 "jsbsim_s": timing["jsbsim_s"],
+                # not in the records of a study run before the surrogate timed itself
+                "surrogate_s": timing.get("surrogate_s", math.nan),
                 "script_s": timing["script_s"],
                 "job_s": float(bench["s"].iloc[0]),
                 "cpu_s": float(bench["cpu_time"].iloc[0]),
@@ -91,6 +95,12 @@ def main() -> None:
                 "searched": bool(len(searched)),
                 "searched_loops": len(searched),
                 "converged_loops": int(searched["converged"].sum()),
+                # converged with every JSBSim start finished (a study before the column: NaN)
+                "finished_loops": (
+                    int((searched["converged"] & (searched["unfinished_starts"] == 0)).sum())
+                    if "unfinished_starts" in table
+                    else math.nan
+                ),
                 "surrogate_flights": int(table["surrogate_evaluations"].sum()),
             }
         )
@@ -111,6 +121,11 @@ def main() -> None:
         f"searched loops converged: {int(total['converged_loops'])} of "
         f"{int(total['searched_loops'])} ({share:.0%}, target 95 %)"
     )
+    if jobs["finished_loops"].notna().all():
+        print(
+            f"  of which with every JSBSim start finished: {int(total['finished_loops'])}; "
+            f"the others' budget ran out on a later start above the certified optimum"
+        )
     print(f"surrogate flights: {int(total['surrogate_flights'])}")
     print(
         f"evaluations (flights, relay runs included): {int(total['flights'])}; per case "
@@ -119,10 +134,14 @@ def main() -> None:
     )
     print(f"evaluations per second of job time: {total['flights'] / total['job_s']:.1f}")
     print(f"share of job time inside JSBSim (stepping): {total['jsbsim_s'] / total['job_s']:.0%}")
-    print(
-        f"  in the script outside JSBSim (recording, optimizer, tables): "
-        f"{(total['script_s'] - total['jsbsim_s']) / total['job_s']:.0%}"
-    )
+    outside = total["script_s"] - total["jsbsim_s"]
+    print(f"  in the script outside JSBSim's stepping: {outside / total['job_s']:.0%}")
+    if jobs["surrogate_s"].notna().all():
+        print(
+            f"    of which the surrogate's batched flights: "
+            f"{total['surrogate_s'] / total['job_s']:.0%}; the rest (restarts, recording, "
+            f"optimizer, tables): {(outside - total['surrogate_s']) / total['job_s']:.0%}"
+        )
     print(
         f"  job start-up and imports before the script's first line: "
         f"{(total['job_s'] - total['script_s']) / total['job_s']:.0%}"

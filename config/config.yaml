@@ -336,15 +336,14 @@ tuning:
       step: 0.1                   # first poll step of its pattern searches (normalized)
       step_min: 0.0125            # their last
       max_passes: 12              # batched polls per search
-      search_passes: 3            # batched polls of a search step in the polish (corrected surrogate)
       candidates: 10              # distinct surrogate optima flown in JSBSim (all of them, at most)
     polish:                       # the JSBSim stage, at the study's step (flight.dt_s)
-      starts: 3                   # the best distinct points flown, each polished; the lowest optimum wins
+      starts: 3                   # the best distinct points flown, polished best first; the lowest optimum wins
       step: 0.008                 # first poll step (normalized: 0.032 decades, a ratio of 1.077)
       step_min: 0.001             # the convergence test's resolution: failed polls at this step (a ratio of 1.0093)
       decrease: 1.0e-4            # a poll point must lower J by this (relative) to count,
       resolution: 0.001           # and by the J of an RMS error of this x the loop's tolerance
-      max_flights: 1000           # JSBSim flights per loop; spent first, the loop is not converged
+      max_flights: 1000           # JSBSim flights per loop; spent before the result is certified, it is not converged
   # The gain margin of each refined loop's final gains (msda.flight.margins,
   # docs/method.md#gain-margin): its PID gains times a factor up and down, flown in JSBSim,
   # the largest factor that does not depart found by bisection. MIL-F-9490D asks 6 dB of

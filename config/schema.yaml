@@ -538,8 +538,7 @@ properties:
           surrogate:
             type: object
             additionalProperties: false
-            required: [dt_s, screen_points, distinct, step, step_min, max_passes, search_passes,
-                       candidates]
+            required: [dt_s, screen_points, distinct, step, step_min, max_passes, candidates]
             properties:
               dt_s: {type: number, exclusiveMinimum: 0, maximum: 0.05}
               screen_points: {type: integer, minimum: 1, maximum: 100000}
@@ -547,7 +546,6 @@ properties:
               step: {type: number, exclusiveMinimum: 0.0, maximum: 0.5}
               step_min: {type: number, exclusiveMinimum: 0.0, maximum: 0.5}
               max_passes: {type: integer, minimum: 0, maximum: 10000}
-              search_passes: {type: integer, minimum: 0, maximum: 10000}
               candidates: {type: integer, minimum: 1, maximum: 1000}
           polish:
             type: object

@@ -37,7 +37,7 @@ AIRFRAME_DT_S = 1.0 / 120.0
 
 def airframe_folder(root: Path) -> Path:
     """The folder of the airframe written under the JSBSim root ``root``."""
-    from msda.aircraft.jsbsim_model import aircraft_folder
+    from msda.aircraft.interface import aircraft_folder
 
     return aircraft_folder(root, AIRFRAME_NAME)
 
@@ -70,7 +70,7 @@ def propulsion(config: dict):
 
 def control_limits(config: dict):
     """The control limits of ``config``'s aircraft."""
-    from msda.aircraft.jsbsim_model import control_limits_from_config
+    from msda.aircraft.interface import control_limits_from_config
 
     return control_limits_from_config(config["aircraft"])
 
@@ -91,12 +91,13 @@ def write_airframe(model, config: dict, root: Path, name: str = AIRFRAME_NAME, *
     """Write the JSBSim aircraft of an aero model (no autopilot) under ``root``; return
     ``root``. ``options`` are `write_aircraft`'s."""
     from msda.aircraft import jsbsim_model as jm
+    from msda.aircraft.interface import aircraft_folder
 
     pos = jm.positions(
         model.geometry, model.mass.groups, config["aircraft"]["mass"]["loading"]["crew_x_ft"]
     )
     jm.write_aircraft(
-        jm.aircraft_folder(root, name),
+        aircraft_folder(root, name),
         jm.AeroTables.of(model),
         pos,
         **{"propulsion": propulsion(config), "limits": control_limits(config), **options},
@@ -114,7 +115,8 @@ def airframe_root(baseline_model, base_config, tmp_path_factory) -> Path:
 def baseline(base_config, baseline_model, tmp_path_factory):
     """The baseline aircraft folder, with the autopilot, and its trim, written as the
     aircraft rule writes them; and the checked study."""
-    from msda.aircraft.jsbsim_model import AeroTables, aircraft_folder
+    from msda.aircraft.interface import aircraft_folder
+    from msda.aircraft.jsbsim_model import AeroTables
     from msda.config import check
     from msda.flight.airframe import build_flight_model
     from msda.flight.trim import write_trim

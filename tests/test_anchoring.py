@@ -135,7 +135,7 @@ def test_jsbsim_flies_table2_on_the_anchored_baseline(
     (`msda.flight.airframe.build_flight_model` with an anchor), its derivatives probed in
     JSBSim at the trim: Table 2's, within the 0.65 % the flight model keeps to the aero
     stage's own (tests/test_trim.py), the scalar ones to 0.1 %."""
-    from msda.aircraft.jsbsim_model import aircraft_folder
+    from msda.aircraft.interface import aircraft_folder
     from msda.flight.airframe import Anchor, build_flight_model
 
     c, m = base_config, baseline_model

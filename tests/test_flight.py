@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from conftest import open_study_case
 
-from msda.aircraft.jsbsim_model import aircraft_folder
+from msda.aircraft.interface import aircraft_folder
 from msda.flight.gains import Gains
 from msda.flight.metrics import flight_metrics
 from msda.flight.simulate import Departure, load_fdm

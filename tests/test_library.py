@@ -56,6 +56,22 @@ def test_import_msda_is_cheap():
         msda.flies  # noqa: B018 (the attribute access is the test)
 
 
+def test_a_fly_job_imports_neither_scipy_nor_the_aircraft_writer():
+    """The fly job's own imports (read from its script) leave out SciPy and the modules
+    that write the aircraft (lattice, sideslip model): a fly job is one 0.12 s flight, and
+    with them its imports took 0.55 s, without them 0.11 s (benchmarks/flight_speed.py)."""
+    script = (ROOT / "workflow" / "scripts" / "fly.py").read_text()
+    imports = [line for line in script.splitlines() if line.startswith(("from msda", "import "))]
+    assert any("msda.flight.case" in line for line in imports)
+    heavy = ("scipy", "msda.aircraft.jsbsim_model", "msda.aircraft.vlm", "msda.aircraft.sideslip")
+    code = "\n".join(
+        [*imports, "import sys", f"print(sorted(m for m in {heavy!r} if m in sys.modules))"]
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[]", run.stdout
+
+
 def test_example_from_the_config(config, baseline, tmp_path, monkeypatch, capsys):
     code, printed = example("# from the config")
     write_config(config, tmp_path / "config")

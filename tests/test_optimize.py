@@ -112,7 +112,6 @@ def refine_options(**changes):
             "step": 0.1,
             "step_min": 0.0125,
             "max_passes": 12,
-            "search_passes": 3,
             "candidates": 3,
         },
         "polish": {
@@ -295,6 +294,38 @@ def test_the_jsbsim_stage_polishes_several_starts_where_the_surrogate_misranks()
     assert three.loops["bank"].converged and three.j_opt < 0.05
     assert np.abs(BOX.point(three.gains["bank"]) - B_TRUE).max() <= 0.01
     assert sum("start " in line for line in three.loops["bank"].log) == 3
+
+
+def test_a_budget_spent_on_a_later_start_leaves_the_certified_optimum():
+    """J = 2 + 100 |z - z*|^2: the surrogate's optimum, the best start, is polished first to
+    the last step and certified; the Ziegler-Nichols start (J 18.5), still descending into
+    the same basin when the flights run out, is counted unfinished, and the loop stands
+    converged at z*. A budget that runs out before the first start is certified leaves the
+    loop unconverged."""
+    bowl = _bowl(OPTIMUM_Z, floor=2.0, scale=100.0)
+    ample = _refine(AnalyticPlant(bowl), **{"polish.max_flights": 400}).loops["bank"]
+    assert ample.converged and ample.unfinished_starts == 0 and ample.evaluations < 400
+    for budget in (50, 60):
+        refined = _refine(AnalyticPlant(bowl), **{"polish.max_flights": budget})
+        bank = refined.loops["bank"]
+        assert bank.evaluations == budget and bank.converged and bank.unfinished_starts == 1
+        assert "converged" in bank.stop_reason and refined.j_opt == pytest.approx(2.0)
+        assert np.abs(BOX.point(refined.gains["bank"]) - OPTIMUM_Z).max() <= 0.005 + 1e-9
+        assert any("1 of 2 starts not finished" in line for line in bank.log)
+    short = _refine(AnalyticPlant(bowl), **{"polish.max_flights": 40}).loops["bank"]
+    assert not short.converged and short.unfinished_starts == 2
+    assert "budget" in short.stop_reason
+
+
+def test_a_budget_spent_below_the_certified_optimum_keeps_the_lower_point_unconverged():
+    """`_basins`: the first start certifies A's floor, 10; the second descends into B's basin
+    and is below 10 when the flights run out: the result is that lower point, unconverged."""
+    plant = MisleadingPlant(_basins, _surrogate_basins)
+    refined = _refine(plant, **{"surrogate.candidates": 10, "polish.max_flights": 60})
+    bank = refined.loops["bank"]
+    assert not bank.converged and bank.unfinished_starts == 2 and "budget" in bank.stop_reason
+    assert refined.j_opt < 1.0
+    assert any("the result is the lowest point flown" in line for line in bank.log)
 
 
 def test_the_refinement_is_reproducible_to_the_bit_and_depends_on_the_seed():

@@ -20,7 +20,8 @@ import yaml
 from conftest import open_study_case
 
 from msda.aircraft import properties as prop
-from msda.aircraft.jsbsim_model import aircraft_folder, jsbsim_root, propulsion_from_config
+from msda.aircraft.interface import aircraft_folder, jsbsim_root
+from msda.aircraft.jsbsim_model import propulsion_from_config
 from msda.flight import replay
 from msda.flight.case import open_case
 from msda.flight.gains import Gains

@@ -54,7 +54,7 @@ def _column(case, name):
 
 
 def _arrays(gains):
-    return {k: np.array(list(g.as_dict().values())) for k, g in gains.items()}
+    return {k: g.as_array() for k, g in gains.items()}
 
 
 #: Rudder-bank gains with a lead-lag filter, near the surrogate's optimum for the baseline

@@ -305,6 +305,10 @@ def test_one_case_flies_through_the_workflow(tmp_path):
     assert {p: (work / p).read_bytes() for p in written} == written
     timing = json.loads((work / "results/logs/fly/baseline/S1.timing.json").read_text())
     assert timing["jsbsim_s"] > 0.0
+    # the tune job's record splits its time: JSBSim's stepping, the surrogate, the script
+    tune = json.loads((work / "results/logs/tune/baseline/S1.timing.json").read_text())
+    assert tune["flights"] > 0 and 0.0 < tune["jsbsim_s"] < tune["script_s"]
+    assert 0.0 <= tune["surrogate_s"] < tune["script_s"]
 
 
 @pytest.mark.slow
@@ -379,6 +383,11 @@ def test_the_whole_study_on_a_small_config_and_its_report(small_study, tmp_path)
     assert len(searched) and searched["converged"].dtype == bool
     assert searched["stop_reason"].str.match("converged|flight budget").all()
     assert (searched.loc[searched["converged"], "poll_step"] > 0).all()
+    # a converged result stopped on its own test; starts left unfinished are counted
+    converged = searched[searched["converged"]]
+    assert converged["stop_reason"].str.startswith("converged").all()
+    assert searched["unfinished_starts"].between(0, 3).all()
+    assert (gains.loc[gains["starts"] == 0, "unfinished_starts"] == 0).all()
     # a refined loop whose final flight holds has its gain margin, within the limit
     margined = gains["refined"] & ~gains["departed"]
     for column in ("gain_margin_up_db", "gain_margin_down_db"):

@@ -135,7 +135,7 @@ class Aircraft:
 
 def _aircraft_at(results: str | Path, geometry: str) -> Aircraft:
     """Where rule ``aircraft`` writes ``geometry``'s aircraft in a results folder."""
-    from msda.aircraft.jsbsim_model import aircraft_folder
+    from msda.aircraft.interface import aircraft_folder
 
     results = Path(results)
     return Aircraft(

@@ -230,7 +230,7 @@ def _relay_amplitude_ratio(loop: str) -> Callable[[Point], float]:
     """The largest relay amplitude of ``loop`` over its effector's authority."""
 
     def ratio(p: Point) -> float:
-        from msda.aircraft.jsbsim_model import control_limits_from_config
+        from msda.aircraft.interface import control_limits_from_config
 
         authority = authorities(control_limits_from_config(p.cfg("aircraft")))
         amplitudes = p.cfg(f"tuning.relay.{loop}.amplitude")

@@ -7,7 +7,8 @@ import pandas as pd
 
 from msda import joblog
 from msda.aircraft.geometry import build
-from msda.aircraft.jsbsim_model import control_limits_from_config, propulsion_from_config
+from msda.aircraft.interface import control_limits_from_config
+from msda.aircraft.jsbsim_model import propulsion_from_config
 from msda.flight.flying_qualities import Checks, assess, cg_shift_ft
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import load_fdm

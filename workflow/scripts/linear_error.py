@@ -3,7 +3,7 @@
 change of each state and input."""
 
 from msda import joblog
-from msda.aircraft.jsbsim_model import control_limits_from_config
+from msda.aircraft.interface import control_limits_from_config
 from msda.flight.linearize import linearize
 from msda.flight.loops import authorities
 from msda.flight.reachability import error_steps, linear_error_table

@@ -2,7 +2,7 @@
 judged against its linear model's own error (msda.flight.reachability)."""
 
 from msda import joblog
-from msda.aircraft.jsbsim_model import control_limits_from_config
+from msda.aircraft.interface import control_limits_from_config
 from msda.flight.linearize import model_from_table
 from msda.flight.loops import authorities
 from msda.flight.reachability import error_models_from_table, reachability_table

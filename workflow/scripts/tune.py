@@ -63,5 +63,6 @@ write_timings(
     snakemake.log.timing,
     flights=result.case.simulator.flights,
     jsbsim_s=result.case.simulator.stepping_s,
+    surrogate_s=result.surrogate.flying_s,
     script_s=time.perf_counter() - STARTED,
 )

@@ -108,6 +108,7 @@ from msda.aircraft import propeller_normal_force as pnf
 from msda.aircraft import properties as prop
 from msda.aircraft.atmosphere import isa, tas_from_cas_fps
 from msda.aircraft.geometry import AircraftGeometry
+from msda.aircraft.interface import ControlLimits, Governor
 from msda.aircraft.propeller import (
     PropellerDesign,
     PropellerTables,
@@ -241,49 +242,6 @@ class PropulsionParams:
         )
 
 
-@dataclass(frozen=True)
-class Governor:
-    """The constant-speed propellers' governor: its rpm range and its blade-angle range.
-
-    Attributes
-    ----------
-    min_rpm, rpm : float
-        Governor range: ``fcs/advance-cmd-norm`` 0 selects ``min_rpm``, 1 the governed rpm.
-    low_pitch_stop_deg, feather_pitch_deg : float
-        Blade-angle range at 0.75 R.
-    """
-
-    min_rpm: float
-    rpm: float
-    low_pitch_stop_deg: float
-    feather_pitch_deg: float
-
-    @property
-    def pitch_range_deg(self) -> tuple[float, float]:
-        return (self.low_pitch_stop_deg, self.feather_pitch_deg)
-
-
-@dataclass(frozen=True)
-class ControlLimits:
-    """Deflection limits (deg, AVL signs) and rate limits (deg/s) of the three surfaces.
-
-    King Air 200 travel (CAE SimuFlite King Air 200 training material, flight-controls
-    chapter): elevator 20 deg up / 14 deg down, so -20/+14 with trailing edge down positive;
-    ailerons 25 deg up / 17 deg down. The lattice deflects the two ailerons antisymmetrically
-    by the same angle, so the aileron limit is the equivalent antisymmetric deflection, half
-    the total travel, (25 + 17)/2 = 21 deg. Rudder: +-25 deg, a standard value for a light
-    twin (no public King Air figure found). Rates: 60 deg/s, a standard value for manual
-    cable-driven surfaces (the rudder's pneumatic boost does not make it faster).
-    """
-
-    elevator_deg: tuple[float, float]
-    aileron_deg: tuple[float, float]
-    rudder_deg: tuple[float, float]
-    elevator_rate_deg_s: float
-    aileron_rate_deg_s: float
-    rudder_rate_deg_s: float
-
-
 def propulsion_from_config(aircraft: Mapping, scenario: Mapping) -> PropulsionParams:
     """The engines and propellers of the config's ``aircraft`` section (its ``engines`` and
     ``jsbsim.propulsion``), the p-factor at the ``scenario``'s altitude and airspeed."""
@@ -298,12 +256,6 @@ def propulsion_from_config(aircraft: Mapping, scenario: Mapping) -> PropulsionPa
         propeller=design,
         **propulsion,
     )
-
-
-def control_limits_from_config(aircraft: Mapping) -> ControlLimits:
-    """The surfaces' limits of the config's ``aircraft.jsbsim.control_limits``."""
-    limits = aircraft["jsbsim"]["control_limits"]
-    return ControlLimits(**{k: tuple(v) if isinstance(v, list) else v for k, v in limits.items()})
 
 
 @dataclass(frozen=True)
@@ -1016,18 +968,6 @@ def _write(tree: ET.ElementTree, path: Path) -> None:
         f.write(b"\n")
 
 
-def aircraft_folder(root_dir: str | Path, name: str) -> Path:
-    """The folder of aircraft ``name`` under the JSBSim root ``root_dir``."""
-    return Path(root_dir) / "aircraft" / name
-
-
-def jsbsim_root(folder: str | Path) -> tuple[Path, str]:
-    """The JSBSim root and the aircraft name of an aircraft ``folder`` (the inverse of
-    `aircraft_folder`): ``jsbsim.FGFDMExec(str(root)).load_model(name)`` loads it."""
-    folder = Path(folder)
-    return folder.parent.parent, folder.name
-
-
 def write_aircraft(
     folder: str | Path,
     tables: AeroTables,
@@ -1037,19 +977,19 @@ def write_aircraft(
     extra_systems: Sequence[str] = (),
 ) -> Path:
     """Write the JSBSim aircraft folder ``folder`` (``<root>/aircraft/<name>/``, see
-    `aircraft_folder`); return it.
+    `msda.aircraft.interface.aircraft_folder`); return it.
 
     Parameters
     ----------
     folder : path
         The aircraft folder; its name is the aircraft's (folder and file name), and
-        `jsbsim_root` gives the JSBSim root to load it from.
+        `msda.aircraft.interface.jsbsim_root` gives the JSBSim root to load it from.
     tables : AeroTables
         The aero stage's derivatives, sweep, polar and large-sideslip tables.
     positions : Positions
         See `positions`.
     propulsion, limits : PropulsionParams, ControlLimits
-        From `propulsion_from_config` and `control_limits_from_config`.
+        From `propulsion_from_config` and `msda.aircraft.interface.control_limits_from_config`.
     extra_systems : sequence of str
         Names of further ``Systems/<name>.xml`` files (e.g. an autopilot writing
         ``fcs/*-ap-rad``) that the caller places in the folder; they are included before the

@@ -17,10 +17,10 @@ from pathlib import Path
 
 from msda.aircraft.anchoring import anchored_tables
 from msda.aircraft.geometry import AircraftGeometry
+from msda.aircraft.interface import control_limits_from_config
 from msda.aircraft.jsbsim_model import (
     AeroTables,
     PropulsionParams,
-    control_limits_from_config,
     positions,
     propulsion_from_config,
     write_aircraft,

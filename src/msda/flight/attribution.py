@@ -23,7 +23,8 @@ from pathlib import Path
 
 from msda.aircraft.anchoring import REFERENCE, anchored_derivatives
 from msda.aircraft.geometry import AircraftGeometry
-from msda.aircraft.jsbsim_model import AeroTables, aircraft_folder
+from msda.aircraft.interface import aircraft_folder
+from msda.aircraft.jsbsim_model import AeroTables
 from msda.flight.airframe import Anchor, build_flight_model
 from msda.flight.gains import Gains
 from msda.flight.linearize import linear_table, linearize

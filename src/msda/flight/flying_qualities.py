@@ -22,7 +22,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from msda.aircraft.geometry import AircraftGeometry
-from msda.aircraft.jsbsim_model import ControlLimits, Governor
+from msda.aircraft.interface import ControlLimits, Governor
 from msda.flight import milf8785c as mil
 from msda.flight import probes
 from msda.flight.linearize import linearize

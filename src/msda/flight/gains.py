@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from msda.flight.loops import LOOP_NAMES, NO_EFFECTOR
 
 if TYPE_CHECKING:
@@ -52,6 +54,10 @@ class Gains:
 
     def as_dict(self) -> dict[str, float]:
         return {name: float(getattr(self, name)) for name in GAIN_NAMES}
+
+    def as_array(self) -> np.ndarray:
+        """``[kp, ki, kd, c1, c2, c3, c4]``, the order `msda.flight.surrogate` flies."""
+        return np.array([float(getattr(self, name)) for name in GAIN_NAMES])
 
     def scaled(self, factor: float) -> Gains:
         """These gains with the PID's three times ``factor`` and the filter unchanged: the
@@ -153,6 +159,7 @@ def gains_table(
                 "surrogate_evaluations": r.surrogate_evaluations,
                 "starts": r.starts,
                 "abandoned_starts": r.abandoned_starts,
+                "unfinished_starts": r.unfinished_starts,
                 "widenings": r.widenings,
                 "converged": r.converged,
                 "stop_reason": r.stop_reason,

@@ -51,7 +51,7 @@ class Effector:
 
     def authority(self, limits) -> float:
         """Largest command (rad, or throttle fraction) from the aircraft's control limits
-        (`msda.aircraft.jsbsim_model.ControlLimits`)."""
+        (`msda.aircraft.interface.ControlLimits`)."""
         if self.surface is None:
             return 1.0
         return math.radians(max(abs(v) for v in getattr(limits, f"{self.surface}_deg")))

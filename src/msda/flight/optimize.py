@@ -27,8 +27,8 @@ Two stages (`msda.flight.search`):
    ``surrogate.candidates`` best distinct surrogate optima and the warm start are flown,
    each flight stopped once it is ``abandon_factor`` times worse than the best (an
    abandoned start). The ``polish.starts`` best distinct points flown, the current gains
-   among them, are each polished to a local optimum at the first poll step
-   ``polish.step``, and the lowest of those is polished on down to ``polish.step_min``
+   among them, are polished best first, each to a local optimum at the first poll step
+   ``polish.step``, and one lower than every optimum before it on down to ``polish.step_min``
    (`msda.flight.search.pattern_search`: polls along the gains and along turned
    directions, tried in the order the surrogate predicts, each flight stopped once it
    cannot beat the incumbent, the step growing back up to ``polish.step`` while the
@@ -41,14 +41,17 @@ Two stages (`msda.flight.search`):
    its three best optima depart in JSBSim within 4 s of the engine cut), so the JSBSim
    stage chooses among several basins itself.
 
-**Convergence** is the last polish's end, and every screening polish's: a poll at step
-``polish.step_min`` along every gain and one along as many turned orthogonal directions
-that both fail, i.e. every neighbour of the incumbent at that distance, inside the box,
-flown in JSBSim at the study's step and none lower by more than ``polish.decrease``
-(relative) or the J of an RMS error of ``polish.resolution`` times the loop's tolerance. A
-search that spends its ``polish.max_flights`` first is not converged, and the gains file
-says so and why. For the yaw and airspeed loops a point counts only if it does not raise the
-bank J, so the result is never worse than Ziegler-Nichols.
+**Convergence** is the result's: a poll at step ``polish.step_min`` along every gain and
+one along as many turned orthogonal directions that both fail, i.e. every neighbour of the
+result at that distance, inside the box, flown in JSBSim at the study's step and none lower
+by more than ``polish.decrease`` (relative) or the J of an RMS error of
+``polish.resolution`` times the loop's tolerance. Where ``polish.max_flights`` run out
+before the result has passed it, or while a later start is lower than the certified
+optimum (the result is then that lower point), the loop is not converged; where they run
+out on a later start still above it, the certified optimum stands and the starts left
+unfinished are counted (``unfinished_starts``). The gains file says which, and why. For
+the yaw and airspeed loops a point counts only if it does not raise the bank J, so the
+result is never worse than Ziegler-Nichols.
 """
 
 from __future__ import annotations
@@ -64,7 +67,7 @@ from msda.flight.case import Case
 from msda.flight.gains import Gains
 from msda.flight.loops import BANK, TUNING_ORDER, loop
 from msda.flight.metrics import tracking_cost, window_rms
-from msda.flight.search import distinct, multistart, pattern_search
+from msda.flight.search import PatternResult, distinct, multistart, pattern_search
 from msda.flight.simulate import COLUMN_INDEX
 from msda.flight.surrogate import EngineCut
 from msda.flight.tuning import TunedLoop
@@ -80,7 +83,6 @@ class SurrogateSearch:
     step: float
     step_min: float
     max_passes: int
-    search_passes: int
     candidates: int
 
 
@@ -267,6 +269,7 @@ class LoopRefinement:
     surrogate_evaluations: int = 0
     starts: int = 0
     abandoned_starts: int = 0
+    unfinished_starts: int = 0
     widenings: int = 0
     converged: bool = False
     stop_reason: str = ""
@@ -346,21 +349,6 @@ def _spread(z: np.ndarray, j: np.ndarray) -> tuple[float, float, int]:
     return j_spread, gain_spread, len(near)
 
 
-def _slope(differences: np.ndarray, h: float) -> np.ndarray:
-    """Per coordinate, the slope from a poll's cost differences to its centre (``+e_i`` then
-    ``-e_i``): central where both sides are known, one-sided where one is, zero where
-    neither is (a side that departed or was abandoned)."""
-    n = len(differences) // 2
-    plus, minus = differences[:n], differences[n:]
-    known_plus, known_minus = np.isfinite(plus), np.isfinite(minus)
-    plus, minus = np.where(known_plus, plus, 0.0), np.where(known_minus, minus, 0.0)
-    return np.where(
-        known_plus & known_minus,
-        (plus - minus) / (2.0 * h),
-        np.where(known_plus, plus / h, np.where(known_minus, -minus / h, 0.0)),
-    )
-
-
 def refine_loop(
     flights: _Flights,
     surrogate,
@@ -377,19 +365,22 @@ def refine_loop(
     (the current ones if nothing flies better), and fills ``account``."""
     s, p = settings.surrogate, settings.polish
     rng = _seed(settings, flights.case, name)
-    fixed = {k: np.array(list(g.as_dict().values())) for k, g in gains.items()}
+    fixed = {k: g.as_array() for k, g in gains.items()}
     sur_bank_limit = math.inf
     if name != BANK:
         sur_bank_limit = float(surrogate.costs(fixed)[BANK][0])
     log = account.log
 
-    def sur_cost(z: np.ndarray) -> np.ndarray:
-        costs = surrogate.costs({**fixed, name: box.signed(z)})
+    def sur_cost_of_gains(r: np.ndarray) -> np.ndarray:
+        costs = surrogate.costs({**fixed, name: r})
         j = costs[name]
         if name != BANK:
             j = np.where(costs[BANK] <= sur_bank_limit * (1.0 + 1e-9), j, np.inf)
-        account.surrogate_evaluations += len(z)
+        account.surrogate_evaluations += len(r)
         return j
+
+    def sur_cost(z: np.ndarray) -> np.ndarray:
+        return sur_cost_of_gains(box.signed(z))
 
     extra = [box.point(gains[name])]
     if warm is not None:
@@ -462,19 +453,6 @@ def refine_loop(
     def order(points: np.ndarray) -> np.ndarray:
         return np.argsort(sur_cost(points), kind="stable")
 
-    def search(z: np.ndarray, j: float, points: np.ndarray, costs: np.ndarray, h: float):
-        # the surrogate, corrected to JSBSim's value and slope at z (first-order model
-        # management, Alexandrov et al. 1998), minimized near z
-        j_sur = sur_cost(np.vstack([z[None], points]))
-        slope = _slope(costs - j, h) - _slope(j_sur[1:] - j_sur[0], h)
-        offset = j - j_sur[0]
-
-        def corrected(zz: np.ndarray) -> np.ndarray:
-            return sur_cost(zz) + offset + (zz - z) @ slope
-
-        local = multistart(corrected, z[None], 2.0 * h, h, s.search_passes, p.decrease)
-        return local.z[0] if local.j[0] < j - lower(j) else None
-
     # the convergence test's tolerance: relative, with a floor at the J of an RMS error of
     # resolution x the loop's tolerance
     floor = (p.resolution * settings.tolerance_rms[name]) ** 2
@@ -492,56 +470,85 @@ def refine_loop(
             lower,
             p.max_flights - account.evaluations,
             order,
-            search,
             seed=int(rng.integers(2**32)),
             step_max=p.step,
         )
         account.evaluations += result.evaluations
         log.append(
             f"{name}: {label}: J {j:.6g} -> {result.j:.6g} after {result.evaluations} flights, "
-            f"{result.polls} polls, {result.searches} surrogate steps; {result.stop_reason}"
+            f"{result.polls} polls; {result.stop_reason}"
         )
         return result
 
-    # the best distinct points flown, the current gains among them, each polished to a local
-    # optimum at the first step; the lowest of those is polished on to the last step. An
-    # optimum on an upper bound widens it first, at the step it was reached at, so the last
-    # step is spent once, where the optimum ends
+    def finish(result: PatternResult) -> PatternResult:
+        """An optimum at the first step polished on to the last. One on an upper bound
+        widens it first, at the step it was reached at, so the last step is spent once,
+        where the optimum ends."""
+        nonlocal box
+        finished = False
+        while result.converged:
+            at_upper = result.z > 1.0 - settings.bound_margin
+            if at_upper.any() and account.widenings < settings.max_widenings:
+                account.widenings += 1
+                wider = box.widened(at_upper, settings.widen_factor)
+                bounds = [Box.NAMES[i] for i in np.flatnonzero(at_upper)]
+                log.append(
+                    f"{name}: optimum on upper bound(s) {bounds}, widened "
+                    f"x{settings.widen_factor:g} ({account.widenings}/{settings.max_widenings})"
+                )
+                z, box = wider.point(box.gains(result.z)), wider
+                # certified at its step along every other direction: polish on from there
+                step = p.step_min if finished else p.step
+                result = polish(z, result.j, step, step, "polish in the widened box")
+            elif finished:
+                break
+            else:
+                result = polish(result.z, result.j, p.step / 2.0, p.step_min, "polish")
+                finished = True
+        return result
+
+    # the best distinct points flown, the current gains among them, best first: each polished
+    # to a local optimum at the first step, and one lower than every optimum before it
+    # polished on to the last step, so the lowest optimum reached is certified first and a
+    # budget spent on a later start leaves it standing
     chosen = distinct(flown_z, flown_j, p.starts, s.distinct)
-    screened = [
-        polish(flown_z[i], float(flown_j[i]), p.step, p.step, f"start {k + 1}/{len(chosen)}")
-        for k, i in enumerate(chosen)
-    ]
-    unfinished = [r for r in screened if not r.converged]
-    result = min(screened, key=lambda r: r.j)
-    finished = False
-    while not unfinished:
-        at_upper = result.z > 1.0 - settings.bound_margin
-        if at_upper.any() and account.widenings < settings.max_widenings:
-            account.widenings += 1
-            wider = box.widened(at_upper, settings.widen_factor)
-            bounds = [Box.NAMES[i] for i in np.flatnonzero(at_upper)]
-            log.append(
-                f"{name}: optimum on upper bound(s) {bounds}, widened "
-                f"x{settings.widen_factor:g} ({account.widenings}/{settings.max_widenings})"
-            )
-            z, box = wider.point(box.gains(result.z)), wider
-            # certified at its step along every other direction: polish on from there
-            step = p.step_min if finished else p.step
-            result = polish(z, result.j, step, step, "polish in the widened box")
-        elif finished:
-            break
-        else:
-            result = polish(result.z, result.j, p.step / 2.0, p.step_min, "polish")
-            finished = True
+    start_box = box
+
+    def lower_than(j: float, best) -> bool:
+        # lower by what the convergence test counts, as a poll point must be
+        return best is None or j < best[0].j - lower(best[0].j)
+
+    # (search result, its gains): a widening between two results changes the coordinates
+    best = cut = None
+    for k, i in enumerate(chosen):
+        z = flown_z[i] if box is start_box else box.point(start_box.gains(flown_z[i]))
+        result = polish(z, float(flown_j[i]), p.step, p.step, f"start {k + 1}/{len(chosen)}")
+        if result.converged and lower_than(result.j, best):
+            result = finish(result)
         if not result.converged:
-            unfinished = [result]
-    best_z, best_j = result.z, result.j
-    account.j_surrogate = float(sur_cost(best_z[None])[0])
-    account.converged = not unfinished
-    account.stop_reason = (unfinished or [result])[0].stop_reason
+            cut = (result, box.gains(result.z))
+            account.unfinished_starts = len(chosen) - k
+            break
+        if lower_than(result.j, best):
+            best = (result, box.gains(result.z))
+    # the budget spent while already lower than the certified optimum: that point, unconverged
+    result, final = cut if best is None or (cut and lower_than(cut[0].j, best)) else best
+    account.stop_reason = result.stop_reason
+    if cut is not None:
+        unfinished = (
+            f"{account.unfinished_starts} of {len(chosen)} starts not finished (flight budget "
+            f"spent)"
+        )
+        if result.converged:  # an unconverged reason says the budget ran out already
+            account.stop_reason += f"; {unfinished}"
+        log.append(
+            f"{name}: {unfinished}; the result is the lowest "
+            + ("certified optimum" if result.converged else "point flown")
+        )
+    account.j_surrogate = float(sur_cost_of_gains(final.as_array()[None])[0])
+    account.converged = result.converged
     account.poll_step = result.step
-    return {**gains, name: box.gains(best_z)}, best_j
+    return {**gains, name: final}, result.j
 
 
 def refine_case(

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from msda.aircraft import properties as prop
-from msda.aircraft.jsbsim_model import Governor
+from msda.aircraft.interface import Governor
 from msda.units import HP_TO_FTLB_S
 
 if TYPE_CHECKING:

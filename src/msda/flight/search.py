@@ -181,8 +181,8 @@ class PatternResult:
     step : float
         The poll step reached.
     evaluations : int
-    polls, searches : int
-        Polls that failed (complete), and search steps that moved the incumbent.
+    polls : int
+        Polls that failed (complete).
     """
 
     z: np.ndarray
@@ -192,12 +192,6 @@ class PatternResult:
     step: float
     evaluations: int
     polls: int = 0
-    searches: int = 0
-
-
-#: A search step: ``search(z, j, poll_points, poll_costs, step)`` proposes one point to
-#: try after a failed poll (costs ``inf`` where a flight stopped early), or None.
-SearchStep = Callable[[np.ndarray, float, np.ndarray, np.ndarray, float], "np.ndarray | None"]
 
 
 def pattern_search(
@@ -209,7 +203,6 @@ def pattern_search(
     decrease: Callable[[float], float],
     max_evaluations: int,
     order: Callable[[np.ndarray], np.ndarray] | None = None,
-    search: SearchStep | None = None,
     seed: int = 0,
     step_max: float | None = None,
 ) -> PatternResult:
@@ -233,19 +226,16 @@ def pattern_search(
     of Audet and Dennis 2006); measured on the refinement, a search that reached the last
     step far from its optimum, or began there in a widened box, otherwise crept the rest of
     the way at that step and spent its budget. A poll that fails is complete: every
-    neighbour was flown. After a failed coordinate poll,
-    ``search``, if given, proposes one more point from it (a search step: it can only help,
-    the poll alone decides convergence, Booker et al. 1999); else the step halves. At
-    ``step_min`` the coordinate poll comes first (its directions conform to the box's faces,
-    as bound constraints need: Lewis and Torczon 1999), then one turned poll: when both
-    fail, with the search step, the search ends converged; ``max_evaluations`` spent first
-    ends it unconverged.
+    neighbour was flown, and the step halves. At ``step_min`` the coordinate poll comes first
+    (its directions conform to the box's faces, as bound constraints need: Lewis and Torczon
+    1999), then one turned poll: when both fail, the search ends converged;
+    ``max_evaluations`` spent first ends it unconverged.
     """
     z, j = np.array(z0, float), float(j0)
     h = step
     h_max = max(step if step_max is None else step_max, step)
     n = z.size
-    evaluations = polls = searches = 0
+    evaluations = polls = 0
     rng = np.random.default_rng(seed)
     coordinate_failed = False
     path = [z]  # the incumbents so far: the last 2n moves set the turned polls' lead
@@ -256,7 +246,7 @@ def pattern_search(
         return cost(point, above)
 
     def result(converged: bool, reason: str) -> PatternResult:
-        return PatternResult(z, j, converged, reason, h, evaluations, polls, searches)
+        return PatternResult(z, j, converged, reason, h, evaluations, polls)
 
     def spent() -> PatternResult:
         return result(False, f"flight budget ({max_evaluations}) spent at poll step {h:g}")
@@ -284,15 +274,14 @@ def pattern_search(
         sequence = list(feasible)
         if order is not None and feasible:
             sequence = [feasible[i] for i in order(trial[feasible])]
-        costs = np.full(len(dirs), np.inf)
         target = j - decrease(j)
         moved = False
         for d in sequence:
             if evaluations >= max_evaluations:
                 return spent()
-            costs[d] = evaluate(trial[d], target)
-            if costs[d] < target:
-                start, z, j, moved = z, trial[d], float(costs[d]), True
+            jd = evaluate(trial[d], target)
+            if jd < target:
+                start, z, j, moved = z, trial[d], float(jd), True
                 break
         if moved:
             coordinate_failed = False
@@ -312,16 +301,6 @@ def pattern_search(
                 h = min(2.0 * h, h_max)
             continue
         polls += 1
-        if search is not None and not turned:
-            proposal = search(z, j, trial, costs, h)
-            if proposal is not None:
-                if evaluations >= max_evaluations:
-                    return spent()
-                jp = evaluate(proposal, target)
-                if jp < target:
-                    z, j = np.asarray(proposal, float), jp
-                    searches += 1
-                    continue
         if last_step and not turned:
             coordinate_failed = True
             continue

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from msda.aircraft import properties as prop
-from msda.aircraft.jsbsim_model import jsbsim_root
+from msda.aircraft.interface import jsbsim_root
 from msda.flight.gains import UNITY_FILTER, Gains
 from msda.flight.states import FlightState
 from msda.units import KT_TO_FPS, RAD_TO_DEG
@@ -120,7 +120,7 @@ def silent_fdm(root: str | Path):
 
 def load_fdm(folder: str | Path, dt_s: float):
     """A quiet FDM with the aircraft of ``folder`` loaded (a folder `write_aircraft` wrote,
-    `msda.aircraft.jsbsim_model.jsbsim_root` says where JSBSim's root is).
+    `msda.aircraft.interface.jsbsim_root` says where JSBSim's root is).
 
     The step is set before loading, so the FCS components cache the right one.
     """

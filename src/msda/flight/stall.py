@@ -27,7 +27,7 @@ import numpy as np
 
 from msda.aircraft import properties as prop
 from msda.aircraft.atmosphere import isa, tas_from_cas_fps
-from msda.aircraft.jsbsim_model import Governor
+from msda.aircraft.interface import Governor
 from msda.flight.steady import Engines, SteadyFlight, SteadySettings
 
 #: Angle-of-attack scan (deg): start, stop, step. The stall lies inside it for any geometry

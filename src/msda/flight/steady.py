@@ -39,7 +39,7 @@ import numpy as np
 
 from msda.aircraft import properties as prop
 from msda.aircraft.atmosphere import tas_from_cas_fps
-from msda.aircraft.jsbsim_model import Governor
+from msda.aircraft.interface import Governor
 from msda.flight.restart import (
     RestartSettings,
     balance_propellers,

@@ -41,6 +41,7 @@ measured by ``benchmarks/tuning_convergence.py``, and the README states it.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -228,6 +229,8 @@ class Surrogate:
         self.records = int(round(duration_s * record_hz)) + 1
         self.steps = (self.records - 1) * self.steps_per_record
         self.departure = departure
+        #: Seconds spent flying batches (the tuning benchmark reads it; never in the data).
+        self.flying_s = 0.0
         self.fail_step = math.ceil(actuators.engine_failure_time_s / dt_s - 1e-9)
         failed = np.array(actuators.engine_failed, float)
         #: After the failure time, each step's input to the airframe from the engine cut
@@ -311,6 +314,7 @@ class Surrogate:
         return history
 
     def _fly(self, r: np.ndarray, trace: list | None = None) -> np.ndarray:
+        started = time.perf_counter()
         n, n_loops = r.shape[0], r.shape[1]
         dt = self.dt_s
         act = self.actuators
@@ -380,7 +384,9 @@ class Surrogate:
         departed_at = np.full(n, self.records)
         spr = self.steps_per_record
         worst2 = self.worst**2
-        drive = base_drive
+        # each step's input after the failure time, summed once, not at every step
+        drives = base_drive + cut_drive
+        deviation = np.empty((n, 2))
         with np.errstate(over="ignore", invalid="ignore"):
             for k in range(self.steps + 1):
                 measured_now = x @ fresh_t
@@ -407,8 +413,6 @@ class Surrogate:
                             break
                     if k == self.steps:
                         break
-                if k >= self.fail_step:
-                    drive = base_drive + cut_drive[k]
                 step = error + e_prev
                 step *= ki_half
                 step *= free
@@ -435,14 +439,14 @@ class Surrogate:
                 x_prev = x
                 x = x @ m_t
                 x += du @ loop_inputs_t
-                x += drive
+                x += drives[k] if k >= self.fail_step else base_drive
                 if thrust_loop:
                     diff = out[:, thrust_loop[0]]
                     # each throttle's deviation from full, lagged; the failed one's is in
                     # the cut
-                    demand = -np.minimum(
-                        np.column_stack([np.maximum(diff, 0.0), np.maximum(-diff, 0.0)]), 1.0
-                    )
+                    np.maximum(diff, 0.0, out=deviation[:, 0])
+                    np.maximum(-diff, 0.0, out=deviation[:, 1])
+                    demand = -np.minimum(deviation, 1.0)
                     lagged = (demand + lag_in_prev) * lag_a + lag_out_prev * lag_b
                     lag_in_prev, lag_out_prev = demand, lagged
                     off = -np.maximum(lagged, -1.0)
@@ -450,6 +454,7 @@ class Surrogate:
                         off[:, engine_failed] = 0.0
                     x += off @ engine_inputs_t
         missing = self.records - departed_at
+        self.flying_s += time.perf_counter() - started
         return (sums + missing[:, None] * worst2) / self.records
 
 
@@ -500,7 +505,7 @@ def case_surrogate(case, model: LinearModel, trim, limits, throttle_lag_s: float
         The geometry's linear model about the trimmed start (the aircraft job's table).
     trim : msda.flight.trim.Trim
         The trimmed start: surface trims and calibrated airspeed.
-    limits : msda.aircraft.jsbsim_model.ControlLimits
+    limits : msda.aircraft.interface.ControlLimits
     throttle_lag_s : float
         The actuator layer's throttle lag (config ``aircraft.jsbsim.propulsion``).
     """

@@ -42,7 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from msda.aircraft import properties as prop
-from msda.aircraft.jsbsim_model import Governor
+from msda.aircraft.interface import Governor
 from msda.flight.restart import (
     RestartSettings,
     balance_propellers,

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from msda.aircraft.jsbsim_model import control_limits_from_config
+from msda.aircraft.interface import control_limits_from_config
 from msda.flight.case import Case, open_case
 from msda.flight.gains import Gains, gains_from_rows, gains_table
 from msda.flight.linearize import read_linear_model
@@ -20,7 +20,7 @@ from msda.flight.margins import GainMargin, MarginSettings, loop_margins
 from msda.flight.optimize import Refinement, RefineSettings, refine_case
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import FlightSettings
-from msda.flight.surrogate import case_surrogate
+from msda.flight.surrogate import Surrogate, case_surrogate
 from msda.flight.trim import read_trim
 from msda.flight.tuning import RelaySettings, TunedLoop, tune_case
 
@@ -33,6 +33,8 @@ class TunedCase:
     ----------
     case : Case
         The case at the study's step (its simulator counts the JSBSim flights tuning made).
+    surrogate : Surrogate
+        The case's linear surrogate (it counts the seconds its batched flights took).
     tuned : dict
         Each loop's Ziegler-Nichols result.
     refinement : Refinement
@@ -45,6 +47,7 @@ class TunedCase:
     """
 
     case: Case
+    surrogate: Surrogate
     tuned: dict[str, TunedLoop]
     refinement: Refinement
     margins: dict[str, GainMargin]
@@ -100,4 +103,4 @@ def tune_gains(
         MarginSettings.from_config(settings["tuning"]["margin"]),
     )
     rows = gains_table(tuned, refinement, refine.tolerance_rms, margins)
-    return TunedCase(case, tuned, refinement, margins, rows, gains_from_rows(rows))
+    return TunedCase(case, surrogate, tuned, refinement, margins, rows, gains_from_rows(rows))

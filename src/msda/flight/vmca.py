@@ -46,7 +46,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from msda.aircraft.jsbsim_model import ControlLimits, Governor
+from msda.aircraft.interface import ControlLimits, Governor
 from msda.flight.stall import Stall
 from msda.flight.steady import Engines, SteadyFlight, SteadyPoint, SteadySettings
 
