@@ -59,7 +59,8 @@ def test_import_msda_is_cheap():
 def test_a_fly_job_imports_neither_scipy_nor_the_aircraft_writer():
     """The fly job's own imports (read from its script) leave out SciPy and the modules
     that write the aircraft (lattice, sideslip model): a fly job is one 0.12 s flight, and
-    with them its imports took 0.55 s, without them 0.11 s (benchmarks/flight_speed.py)."""
+    with them its imports took 0.55 s, without them 0.11 s (the same lines, timed in a fresh
+    interpreter)."""
     script = (ROOT / "workflow" / "scripts" / "fly.py").read_text()
     imports = [line for line in script.splitlines() if line.startswith(("from msda", "import "))]
     assert any("msda.flight.case" in line for line in imports)
