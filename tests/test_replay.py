@@ -192,12 +192,25 @@ def test_script_refuses_an_aircraft_without_its_start(config, baseline, tmp_path
         replay.replay_script(case, {})
 
 
+def _refined_case_that_holds(results: Path) -> tuple[str, str]:
+    """The first case of a study (by geometry, then state) with a refined loop whose final
+    flight does not depart: a departing flight (bank past 120 deg, alpha past 30) amplifies
+    the replay's differences in the last bits (1e-11 deg) beyond any fixed tolerance, and
+    which cases of the CI config's short search depart is the optimizer's, not the replay's."""
+    for path in sorted((results / "gains").glob("*/*.parquet")):
+        rows = read_table(path)
+        if rows["refined"].any() and not rows["departed"].any():
+            return path.parent.name, path.stem
+    raise AssertionError(f"no refined case in {results} holds its flight")
+
+
 @pytest.mark.slow
 def test_workflow_scripts_replay_the_stored_flights(small_study):
-    """Rule fly's script of a case replays the flight it stored, with its tuned gains."""
+    """Rule fly's script of a case replays the flight it stored: Ziegler-Nichols gains, and
+    a refined case's tuned gains."""
     results = small_study / "results"
     config = yaml.safe_load((small_study / "config" / "config.yaml").read_text())
-    for geometry, state in (("baseline", "S1"), ("wing_span_low", "S4")):
+    for geometry, state in (("baseline", "S1"), _refined_case_that_holds(results)):
         stored = read_table(results / "flights" / geometry / f"{state}.parquet")
         script = replay.script_path(results, geometry, state)
         history = replay.fly_script(script, results, config["flight"]["record_hz"])

@@ -30,9 +30,9 @@ Two stages (`msda.flight.search`):
    among them, are polished best first, each to a local optimum at the first poll step
    ``polish.step``, and one lower than every optimum before it on down to ``polish.step_min``
    (`msda.flight.search.pattern_search`: polls along the gains and along turned
-   directions, tried in the order the surrogate predicts, each flight stopped once it
-   cannot beat the incumbent, the step growing back up to ``polish.step`` while the
-   descent outruns it). An optimum within ``bound_margin`` of an upper bound widens that bound by
+   directions, the progress made first, each flight stopped once it cannot beat the
+   incumbent, the step growing back up to ``polish.step`` while the descent outruns it).
+   An optimum within ``bound_margin`` of an upper bound widens that bound by
    ``widen_factor`` and its polish goes on at the step it reached, at most
    ``max_widenings`` times per loop, before the last step; a lower bound stays (a gain of a
    hundredth of Ziegler-Nichols does nothing, a time constant of 0.01 s is beyond the
@@ -450,9 +450,6 @@ def refine_loop(
             return math.inf
         return flights.cost(flight.history, name)
 
-    def order(points: np.ndarray) -> np.ndarray:
-        return np.argsort(sur_cost(points), kind="stable")
-
     # the convergence test's tolerance: relative, with a floor at the J of an RMS error of
     # resolution x the loop's tolerance
     floor = (p.resolution * settings.tolerance_rms[name]) ** 2
@@ -469,7 +466,6 @@ def refine_loop(
             step_min,
             lower,
             p.max_flights - account.evaluations,
-            order,
             seed=int(rng.integers(2**32)),
             step_max=p.step,
         )

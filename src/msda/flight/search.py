@@ -202,7 +202,6 @@ def pattern_search(
     step_min: float,
     decrease: Callable[[float], float],
     max_evaluations: int,
-    order: Callable[[np.ndarray], np.ndarray] | None = None,
     seed: int = 0,
     step_max: float | None = None,
 ) -> PatternResult:
@@ -211,16 +210,17 @@ def pattern_search(
     ``cost(z, above)`` is the cost at ``z``; it may stop as soon as the cost is proven above
     ``above`` and return ``inf``. A point is better than the incumbent's ``j`` when its cost
     is below ``j - decrease(j)``. A poll tries the neighbours of the incumbent at the
-    current step along ``n`` orthogonal directions and their opposites, in the order
-    ``order(points)`` gives (lowest predicted first), and moves to the first better one;
-    after a move it also tries the move repeated, doubled each time it pays (Hooke and
-    Jeeves' pattern move, 1961, as a line search). Above ``step_min`` every poll turns its
-    directions (`rotation`: the first along the progress of the last ``2n`` moves, the
-    others random from a generator seeded by ``seed``), each neighbour projected onto the
-    box: a valley that runs across the coordinates, where a coordinate poll finds no descent
-    at its step and halves it until it creeps along in steps of the valley's width, has a
-    turned direction that follows it (Rosenbrock 1960; the dense directions of mesh adaptive
-    direct search, Audet and Dennis 2006). The poll step doubles, up to ``step_max`` (default
+    current step along ``n`` orthogonal directions, then their opposites, and moves to the
+    first better one (a turned poll's first direction is the progress made, so a descent
+    that goes on is found by its first flight); after a move it also tries the move
+    repeated, doubled each time it pays (Hooke and Jeeves' pattern move, 1961, as a line
+    search). Above ``step_min`` every poll turns its directions (`rotation`: the first
+    along the progress of the last ``2n`` moves, the others random from a generator seeded
+    by ``seed``), each neighbour projected onto the box: a valley that runs across the
+    coordinates, where a coordinate poll finds no descent at its step and halves it until
+    it creeps along in steps of the valley's width, has a turned direction that follows it
+    (Rosenbrock 1960; the dense directions of mesh adaptive direct search, Audet and Dennis
+    2006). The poll step doubles, up to ``step_max`` (default
     ``step``), after a move whose pattern move paid too: the descent goes on at least twice
     as far as the step, so the step is too small for it (the mesh's coarsening on success
     of Audet and Dennis 2006); measured on the refinement, a search that reached the last
@@ -271,12 +271,9 @@ def pattern_search(
         else:
             feasible = [d for d in range(len(dirs)) if inside(trial[d])]
             trial = np.clip(trial, 0.0, 1.0)
-        sequence = list(feasible)
-        if order is not None and feasible:
-            sequence = [feasible[i] for i in order(trial[feasible])]
         target = j - decrease(j)
         moved = False
-        for d in sequence:
+        for d in feasible:
             if evaluations >= max_evaluations:
                 return spent()
             jd = evaluate(trial[d], target)

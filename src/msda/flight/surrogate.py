@@ -18,7 +18,8 @@ every component has run the restart's frozen frames at rest, `msda.flight.restar
   effector's authority and the derivative a backward difference, then the lead-lag filter
   by Tustin's rule (bypassed when its four coefficients are zero);
 - each surface: the autopilot's part clipped to the travel left by the trim, rate-limited,
-  added to the trim and clipped to the travel; a failed surface at 0 rad from t = 0 (a step
+  added to the trim and clipped to the travel (which binds only where the trim lies
+  outside the travel); a failed surface at 0 rad from t = 0 (a step
   from its trimmed deflection);
 - throttles: the one-sided differential command (positive takes power off the left engine,
   negative off the right), a first-order lag by Tustin's rule. Taking power off the right
@@ -333,8 +334,6 @@ class Surrogate:
         measured = [_MEASURED[name] for name in self.loops]
         stale = np.array([name != BANK for name in self.loops])
         rows_t = np.ascontiguousarray(self.output_rows[measured].T)  # (size, loops)
-        fresh_t = np.where(stale, 0.0, rows_t)
-        stale_t = np.where(stale, rows_t, 0.0)
         any_stale = bool(stale.any())
         error0 = self.setpoint - self.output_y0[measured]
         dep_rows_t = np.ascontiguousarray(self.output_rows[_DEPARTURE_ROWS].T)
@@ -348,9 +347,13 @@ class Surrogate:
         trim = np.where(on_surface, act.trim_rad[s_idx], 0.0)
         ap_lo = np.where(on_surface, act.lower_rad[s_idx] - trim, -np.inf)
         ap_hi = np.where(on_surface, act.upper_rad[s_idx] - trim, np.inf)
+        step_rate = np.where(on_surface, act.rate_rad_s[s_idx] * dt, np.inf)
+        # a rate-limited move from the trim toward a point within the travel stays within
+        # it, so the clip of trim plus the autopilot's part to the travel binds only where
+        # the trim itself lies outside the travel
         pos_lo = np.where(on_surface, act.lower_rad[s_idx], -np.inf)
         pos_hi = np.where(on_surface, act.upper_rad[s_idx], np.inf)
-        step_rate = np.where(on_surface, act.rate_rad_s[s_idx] * dt, np.inf)
+        trim_outside_travel = bool(np.any((ap_lo > 0.0) | (ap_hi < 0.0)))
         loop_columns = np.zeros((len(_NAMES), n_loops))
         for i, e in enumerate(self.effector_index):
             if on_surface[i] and not act.failed[e]:
@@ -368,7 +371,6 @@ class Surrogate:
         engine_failed = np.array(act.engine_failed)
 
         x = np.tile(self.z0, (n, 1))
-        x_prev = x
         # the restart's frozen frames ran every component on the trim's error with no gains
         # (`msda.flight.restart.apply_trim`): filters, rate limits and lags start from rest
         e_prev = np.tile(error0, (n, 1))
@@ -386,19 +388,23 @@ class Surrogate:
         worst2 = self.worst**2
         # each step's input after the failure time, summed once, not at every step
         drives = base_drive + cut_drive
-        deviation = np.empty((n, 2))
+        # the PID as (kp + kd/dt) e - (kd/dt) e_prev: one addition fewer a step
+        kp_plus_kd_dt = kp + kd_dt
+        step_down = -step_rate
+        sides = np.array([1.0, -1.0])  # the differential command's part for each throttle
+        y_prev = x @ rows_t
         with np.errstate(over="ignore", invalid="ignore"):
             for k in range(self.steps + 1):
-                measured_now = x @ fresh_t
-                if any_stale:  # sideslip and airspeed, as the auxiliary model left them
-                    measured_now += x_prev @ stale_t
-                error = error0 - measured_now
+                y = x @ rows_t
+                # sideslip and airspeed as the auxiliary model left them, a frame old
+                error = error0 - (np.where(stale, y_prev, y) if any_stale else y)
+                y_prev = y
                 if k % spr == 0:
                     record = k // spr
                     if trace is not None:
                         trace.append(x @ self.output_rows.T + self.output_y0)
-                    squared = (error0 - x @ rows_t) ** 2 if any_stale else error**2
-                    np.minimum(squared, worst2, out=squared)
+                    squared = (error0 - y) ** 2
+                    np.fmin(squared, worst2, out=squared)  # a non-finite error is the worst
                     sums += squared * alive[:, None]
                     dep = np.abs(x @ dep_rows_t + dep_y0)
                     gone = alive & ~(dep <= dep_limit).all(axis=1)
@@ -415,12 +421,10 @@ class Surrogate:
                         break
                 step = error + e_prev
                 step *= ki_half
-                step *= free
-                integral += step
-                pid = error - e_prev
-                pid *= kd_dt
+                np.add(integral, step, out=integral, where=free)
+                pid = kp_plus_kd_dt * error
+                pid -= kd_dt * e_prev
                 pid += integral
-                pid += kp * error
                 out = pid * ca
                 out += ll_in_prev * cb
                 out += ll_out_prev * cc
@@ -429,27 +433,23 @@ class Surrogate:
                 move = np.maximum(out, ap_lo)
                 np.minimum(move, ap_hi, out=move)
                 move -= surface_ap
-                np.maximum(move, -step_rate, out=move)
+                np.maximum(move, step_down, out=move)
                 np.minimum(move, step_rate, out=move)
                 surface_ap += move
-                du = surface_ap + trim
-                np.maximum(du, pos_lo, out=du)
-                np.minimum(du, pos_hi, out=du)
-                du -= trim
-                x_prev = x
+                du = surface_ap
+                if trim_outside_travel:
+                    du = np.minimum(np.maximum(surface_ap + trim, pos_lo), pos_hi) - trim
                 x = x @ m_t
                 x += du @ loop_inputs_t
                 x += drives[k] if k >= self.fail_step else base_drive
                 if thrust_loop:
-                    diff = out[:, thrust_loop[0]]
-                    # each throttle's deviation from full, lagged; the failed one's is in
-                    # the cut
-                    np.maximum(diff, 0.0, out=deviation[:, 0])
-                    np.maximum(-diff, 0.0, out=deviation[:, 1])
-                    demand = -np.minimum(deviation, 1.0)
+                    # each throttle's deviation from full (the one-sided differential
+                    # command), lagged; the failed one's is in the cut
+                    demand = np.maximum(out[:, thrust_loop[0], None] * sides, 0.0)
+                    np.minimum(demand, 1.0, out=demand)
                     lagged = (demand + lag_in_prev) * lag_a + lag_out_prev * lag_b
                     lag_in_prev, lag_out_prev = demand, lagged
-                    off = -np.maximum(lagged, -1.0)
+                    off = np.minimum(lagged, 1.0)
                     if k >= self.fail_step:
                         off[:, engine_failed] = 0.0
                     x += off @ engine_inputs_t
