@@ -131,6 +131,36 @@ def test_a_batch_flies_each_gain_set_as_it_would_fly_alone(base_config, baseline
     np.testing.assert_array_equal(together, surrogate.costs({**fixed, "bank": -batch})["bank"])
 
 
+def test_a_trim_beyond_the_travel_puts_the_surface_on_its_stop_at_once(
+    base_config, baseline, linear_model
+):
+    """N with every loop open and the rudder's travel ending 0.2 rad short of its trim: the
+    rudder sits on its stop from the first step, as JSBSim's clip of trim plus autopilot
+    part puts it there (not ramped at the rate limit). The reference is the same aircraft
+    with the rudder failed at 0 rad from a trim of 0.2 rad, the same constant step of -0.2
+    rad through the failed surface's path."""
+    import dataclasses
+
+    _, short = study_surrogate(base_config, baseline, linear_model, "N", dt_s=1 / 60)
+    _, failed = study_surrogate(base_config, baseline, linear_model, "N", dt_s=1 / 60)
+    rudder = 2
+    act = short.actuators
+    upper = act.upper_rad.copy()
+    upper[rudder] = act.trim_rad[rudder] - 0.2
+    short.actuators = dataclasses.replace(act, upper_rad=upper)
+    trim = act.trim_rad.copy()
+    trim[rudder] = 0.2
+    held = act.failed.copy()
+    held[rudder] = True
+    failed.actuators = dataclasses.replace(act, trim_rad=trim, failed=held)
+    open_loops = _arrays({"bank": Gains(), "yaw": Gains(), "airspeed": Gains()})
+    on_stop, reference = short.history(open_loops), failed.history(open_loops)
+    assert len(on_stop["t_s"]) == len(reference["t_s"]) > 20
+    for column in ("r_deg_s", "beta_deg", "phi_deg"):
+        np.testing.assert_allclose(on_stop[column][:20], reference[column][:20], atol=1e-9)
+    assert abs(on_stop["r_deg_s"][10]) > 1e-3  # the step moved the aircraft
+
+
 # -- the searches, on analytic costs --------------------------------------------------
 
 
