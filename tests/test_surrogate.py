@@ -2,6 +2,7 @@
 exact solution of a linear system for its integration, JSBSim's own step recursions for its
 controller, and the JSBSim flight of the same case for the closed loop."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -139,8 +140,6 @@ def test_a_trim_beyond_the_travel_puts_the_surface_on_its_stop_at_once(
     part puts it there (not ramped at the rate limit). The reference is the same aircraft
     with the rudder failed at 0 rad from a trim of 0.2 rad, the same constant step of -0.2
     rad through the failed surface's path."""
-    import dataclasses
-
     _, short = study_surrogate(base_config, baseline, linear_model, "N", dt_s=1 / 60)
     _, failed = study_surrogate(base_config, baseline, linear_model, "N", dt_s=1 / 60)
     rudder = 2
