@@ -12,8 +12,10 @@ same bytes for the same config), each gains table's rows (searched loops, conver
 surrogate flights) and Snakemake's `benchmark:` files (each job's wall and CPU time) it
 prints evaluations per second, evaluations per case, the share of time inside JSBSim, the
 rest by cause, the share of searched loops that converged (target 95 %) and the sums per
-state (target: 480 s of job time). Every figure the README's "Tuning speed" paragraph
-quotes is one of these lines.
+state (target: 480 s of job time), then where the searched loops' JSBSim flights went
+(the surrogate's optima, the first polished start, the later ones) and what the later
+starts bought (the first start's optimum against the result). Every figure the README's
+"Tuning speed" paragraph quotes is one of these lines.
 
     .venv/bin/python benchmarks/tuning_speed.py [--results results] [--cores 2]
 """
@@ -74,13 +76,14 @@ def main() -> None:
     from msda.timings import read_timings
 
     results, wall = (args.results, None) if args.results else run_scratch(args.cores)
-    rows = []
+    rows, searched_rows = [], []
     for path in sorted((results / "gains").glob("*/*.parquet")):
         case = f"{path.parent.name}/{path.stem}"
         timing = read_timings(results / "logs" / "tune" / f"{case}.timing.json")
         table = pd.read_parquet(path)
         bench = pd.read_csv(results / "benchmarks" / "tune" / f"{case}.tsv", sep="\t")
         searched = table[table["starts"] > 0]
+        searched_rows.append(searched.assign(state=path.stem))
         rows.append(
             {
                 "state": path.stem,
@@ -158,6 +161,45 @@ def main() -> None:
     )
     print("\nper state (means per case; total_s summed):")
     print(by_state.round(1).to_string())
+    stages(pd.concat(searched_rows))
+
+
+def stages(loops) -> None:
+    """Where the searched loops' JSBSim flights went, and what the later polished starts
+    bought: the first start's optimum (the result of ``polish.starts: 1``) against the
+    result. A study before the gains tables recorded the split prints nothing here."""
+    if "first_start_flights" not in loops or loops["first_start_flights"].isna().any():
+        return
+    later = loops["evaluations"] - loops["candidate_flights"] - loops["first_start_flights"]
+    total = loops["evaluations"].sum()
+    print(f"\nJSBSim flights of the {len(loops)} searched loops: {total}")
+    for label, flights in (
+        ("the surrogate's optima and the warm start", loops["candidate_flights"]),
+        ("polishing the first start to the last step", loops["first_start_flights"]),
+        ("the later starts", later),
+    ):
+        print(f"  {label}: {flights.sum()} ({flights.sum() / total:.0%})")
+    excess = loops["first_start_j"] / loops["loop_j_after"] - 1.0
+    from_later = loops["result_start"] > 1
+    print(
+        f"result from a later start in {int(from_later.sum())} of {len(loops)} loops; the "
+        f"first start's optimum above the result by a median {excess.median():.1%}, at most "
+        f"{excess.max():.0%}, more than 2 % in {int((excess > 0.02).sum())}"
+    )
+    per_state = loops.assign(excess=excess, from_later=from_later, later_flights=later)
+    print(
+        per_state.groupby("state")
+        .agg(
+            loops=("excess", "size"),
+            later_start_results=("from_later", "sum"),
+            later_flights=("later_flights", "sum"),
+            all_flights=("evaluations", "sum"),
+            median_excess=("excess", "median"),
+            max_excess=("excess", "max"),
+        )
+        .round(3)
+        .to_string()
+    )
 
 
 if __name__ == "__main__":

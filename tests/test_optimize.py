@@ -296,6 +296,22 @@ def test_the_jsbsim_stage_polishes_several_starts_where_the_surrogate_misranks()
     assert sum("start " in line for line in three.loops["bank"].log) == 3
 
 
+def test_the_account_says_what_one_polished_start_gives_and_costs():
+    """The misranked basins again: the three-start run's record of its first start is the
+    one-start run, flight for flight and J to the bit, and names the later start the result
+    came from; its flights split into candidates, the first start and the later ones."""
+    options = {"surrogate.candidates": 10}
+    one = _refine(MisleadingPlant(_basins, _surrogate_basins), **options, **{"polish.starts": 1})
+    three = _refine(MisleadingPlant(_basins, _surrogate_basins), **options)
+    single, several = one.loops["bank"], three.loops["bank"]
+    assert several.first_start_j == one.j_opt and single.first_start_j == one.j_opt
+    assert several.candidate_flights == single.candidate_flights > 0
+    assert several.candidate_flights + several.first_start_flights == single.evaluations
+    assert single.result_start == 1 and several.result_start > 1
+    assert several.evaluations > single.evaluations
+    assert three.j_opt < several.first_start_j
+
+
 def test_a_budget_spent_on_a_later_start_leaves_the_certified_optimum():
     """J = 2 + 100 |z - z*|^2: the surrogate's optimum, the best start, is polished first to
     the last step and certified; the Ziegler-Nichols start (J 18.5), still descending into

@@ -388,6 +388,13 @@ def test_the_whole_study_on_a_small_config_and_its_report(small_study, tmp_path)
     assert converged["stop_reason"].str.startswith("converged").all()
     assert searched["unfinished_starts"].between(0, 3).all()
     assert (gains.loc[gains["starts"] == 0, "unfinished_starts"] == 0).all()
+    # where the flights went: candidates, the first start, the later ones; the result is
+    # the first start's optimum or one lower
+    polished = searched["candidate_flights"] + searched["first_start_flights"]
+    assert (polished <= searched["evaluations"]).all()
+    assert searched["result_start"].between(1, 3).all()
+    assert (searched["first_start_j"] >= searched["loop_j_after"]).all()
+    assert (gains.loc[gains["starts"] == 0, "result_start"] == 0).all()
     # a refined loop whose final flight holds has its gain margin, within the limit
     margined = gains["refined"] & ~gains["departed"]
     for column in ("gain_margin_up_db", "gain_margin_down_db"):

@@ -254,6 +254,13 @@ class LoopRefinement:
     starts: the relative excess of their median optimum over the best, the largest
     standard deviation (normalized) of the gains among those within 10 % of the best,
     and their number.
+
+    Where the JSBSim flights went: ``candidate_flights`` to the surrogate's optima and the
+    warm start, ``first_start_flights`` to polishing the first (best) start, on to the last
+    step, the rest of ``evaluations`` to the later starts. ``first_start_j`` is where the
+    first start's polish ended: the result ``polish.starts: 1`` gives, at
+    ``candidate_flights + first_start_flights``. ``result_start`` numbers the start the
+    result came from (1 for the first; 0 for a loop not searched).
     """
 
     loop: str
@@ -270,6 +277,10 @@ class LoopRefinement:
     starts: int = 0
     abandoned_starts: int = 0
     unfinished_starts: int = 0
+    candidate_flights: int = 0
+    first_start_flights: int = 0
+    first_start_j: float = math.nan
+    result_start: int = 0
     widenings: int = 0
     converged: bool = False
     stop_reason: str = ""
@@ -514,21 +525,28 @@ def refine_loop(
         # lower by what the convergence test counts, as a poll point must be
         return best is None or j < best[0].j - lower(best[0].j)
 
-    # (search result, its gains): a widening between two results changes the coordinates
+    # (search result, its gains, its start's number): a widening between two results
+    # changes the coordinates
+    account.candidate_flights = account.evaluations
     best = cut = None
     for k, i in enumerate(chosen):
         z = flown_z[i] if box is start_box else box.point(start_box.gains(flown_z[i]))
         result = polish(z, float(flown_j[i]), p.step, p.step, f"start {k + 1}/{len(chosen)}")
         if result.converged and lower_than(result.j, best):
             result = finish(result)
+        if k == 0:  # what polishing one start would have given, at what cost
+            account.first_start_j = result.j
+            account.first_start_flights = account.evaluations - account.candidate_flights
         if not result.converged:
-            cut = (result, box.gains(result.z))
+            cut = (result, box.gains(result.z), k + 1)
             account.unfinished_starts = len(chosen) - k
             break
         if lower_than(result.j, best):
-            best = (result, box.gains(result.z))
+            best = (result, box.gains(result.z), k + 1)
     # the budget spent while already lower than the certified optimum: that point, unconverged
-    result, final = cut if best is None or (cut and lower_than(cut[0].j, best)) else best
+    result, final, account.result_start = (
+        cut if best is None or (cut and lower_than(cut[0].j, best)) else best
+    )
     account.stop_reason = result.stop_reason
     if cut is not None:
         unfinished = (
