@@ -166,8 +166,9 @@ def main() -> None:
 
 def stages(loops) -> None:
     """Where the searched loops' JSBSim flights went, and what the later polished starts
-    bought: the first start's optimum (the result of ``polish.starts: 1``) against the
-    result. A study before the gains tables recorded the split prints nothing here."""
+    bought: the first start's optimum (what ``polish.starts: 1`` gives, for a case's first
+    searched loop) against the result. A study before the gains tables recorded the split
+    prints nothing here."""
     if "first_start_flights" not in loops or loops["first_start_flights"].isna().any():
         return
     later = loops["evaluations"] - loops["candidate_flights"] - loops["first_start_flights"]

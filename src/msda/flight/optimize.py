@@ -259,8 +259,10 @@ class LoopRefinement:
     warm start, ``first_start_flights`` to polishing the first (best) start, on to the last
     step, the rest of ``evaluations`` to the later starts. ``first_start_j`` is where the
     first start's polish ended: the result ``polish.starts: 1`` gives, at
-    ``candidate_flights + first_start_flights``. ``result_start`` numbers the start the
-    result came from (1 for the first; 0 for a loop not searched).
+    ``candidate_flights + first_start_flights``, where the case's loops searched before
+    this one ended at their first starts too (otherwise they hold other gains).
+    ``result_start`` numbers the start the result came from (1 for the first; 0 for a loop
+    not searched).
     """
 
     loop: str
