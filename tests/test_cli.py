@@ -258,20 +258,33 @@ def _dead_record(folder, run_id: str):
 
 def test_recover_ends_the_dead_runs_jobs_by_its_run_id_and_nothing_else(tmp_path):
     from msda.run import RunError, processes_of, recover, start
+    from msda.tables import temporary_path
 
     record = _dead_record(tmp_path, "dead-run")
     orphan, bystander = _orphan("dead-run"), _orphan("another-study")
+    # what a job ended mid-write leaves: its temporary file beside the finished target
+    target = tmp_path / "results" / "aero" / "baseline" / "derivatives.parquet"
+    target.parent.mkdir(parents=True)
+    target.write_bytes(b"finished")
+    unfinished, others = temporary_path(target, orphan.pid), temporary_path(target, bystander.pid)
+    for t in (unfinished, others):
+        t.write_bytes(b"half")
     try:
         assert [p.pid for p in processes_of("dead-run")] == [orphan.pid]
         with pytest.raises(
             RunError, match=rf"left 1 job process\(es\) running \(pids {orphan.pid}\)"
         ):
             start(record)  # a new run refuses to start beside them
-        ended = recover(record, grace_s=5.0)
+        recovery = recover(record, grace_s=5.0)
+        ended = recovery.ended
         assert [p.pid for p in ended] == [orphan.pid] and "sleep 60" in ended[0].command
         assert orphan.wait(timeout=10) == -signal.SIGTERM
         assert bystander.poll() is None  # another study's job is untouched
         assert not record.exists()
+        # the ended job's unfinished write is gone; the finished file and the write of a
+        # process it did not end stay
+        assert recovery.removed == [unfinished] and not unfinished.exists()
+        assert target.read_bytes() == b"finished" and others.exists()
     finally:
         for p in (orphan, bystander):
             p.kill()

@@ -20,7 +20,8 @@ control's CL, CY, Cl, Cm, Cn (and CDff, e) per degree, as AVL prints them; momen
 file's Xref, Yref, Zref (docs/vlm.md).
 
 ``msda recover [FOLDER]`` ends the job processes a snakemake killed in FOLDER left running,
-found by the run id it recorded (`msda.run`), and unlocks the folder.
+found by the run id it recorded (`msda.run`), removes the temporary files those it ended
+mid-write left, and unlocks the folder.
 """
 
 from __future__ import annotations
@@ -119,13 +120,15 @@ def _recover(args: argparse.Namespace) -> int:
         print(f"msda: {folder}: not a study folder (no Snakefile)", file=sys.stderr)
         return EXIT_USAGE
     try:
-        ended = recover(folder / RECORD, grace_s=args.grace)
+        recovery = recover(folder / RECORD, grace_s=args.grace)
     except RunError as e:
         print(f"msda: {e}", file=sys.stderr)
         return EXIT_USAGE
-    for process in ended:
+    for process in recovery.ended:
         print(f"ended pid {process.pid}: {process.command}")
-    print(f"{folder}: {len(ended)} process(es) the dead run left were ended")
+    for unfinished in recovery.removed:
+        print(f"removed its unfinished write {unfinished}")
+    print(f"{folder}: {len(recovery.ended)} process(es) the dead run left were ended")
     unlock = subprocess.run(
         [sys.executable, "-m", "snakemake", "--unlock"], cwd=folder, capture_output=True, text=True
     )

@@ -9,8 +9,10 @@ inherits. `finish` removes the record when the run ends.
 If the snakemake process itself is killed (``kill -9``, the out-of-memory killer, a lost
 session), the jobs it was running live on as orphans. `recover` finds them by the recorded
 run id in their environment, never by their names (another study may run on the same machine
-under another run id), ends them (SIGTERM, then SIGKILL after a grace period) and removes
-the record; ``msda recover`` then unlocks the folder for the next run. `start` makes the
+under another run id), ends them (SIGTERM, then SIGKILL after a grace period), removes the
+temporary files that those of them ended mid-write left beside their targets (named by the
+writer's pid: `msda.tables.temporary_path`) and the record; ``msda recover`` then unlocks
+the folder for the next run. `start` makes the
 same check, so a new run never starts beside the orphans of a dead one. Linux only
 (``/proc``); on a cluster the jobs are batch jobs of their own (see the README). Process
 groups are not used: snakemake started by ``make`` or a script shares its parent's group,
@@ -43,6 +45,16 @@ class RunError(RuntimeError):
 class Process:
     pid: int
     command: str
+
+
+@dataclass(frozen=True)
+class Recovery:
+    """What `recover` did: the processes it ended and the unfinished writes of theirs it
+    removed (a job ended mid-write leaves its temporary file; the file it was writing is
+    untouched, so nothing finished is lost)."""
+
+    ended: list[Process]
+    removed: list[Path]
 
 
 def _proc_start_ticks(pid: int) -> int | None:
@@ -152,13 +164,15 @@ def finish(path: Path = RECORD) -> None:
         Path(path).unlink(missing_ok=True)
 
 
-def recover(path: Path = RECORD, grace_s: float = 10.0) -> list[Process]:
-    """End the job processes a dead run left, and remove its record.
+def recover(path: Path = RECORD, grace_s: float = 10.0) -> Recovery:
+    """End the job processes a dead run left, remove the unfinished writes they left in the
+    results folder the record lies in (``results/logs/run.json``), and remove the record.
 
     Returns
     -------
-    list of Process
-        The processes ended (empty if the run left none, or there is no record).
+    Recovery
+        The processes ended (none if the run left none, or there is no record) and the
+        temporary files of theirs removed.
 
     Raises
     ------
@@ -169,10 +183,10 @@ def recover(path: Path = RECORD, grace_s: float = 10.0) -> list[Process]:
     path = Path(path)
     record = read_record(path)
     if record is None:
-        return []
+        return Recovery([], [])
     if not _same_boot(record):
         path.unlink()
-        return []
+        return Recovery([], [])
     if _alive(record):
         raise RunError(
             f"snakemake pid {record['pid']} (run {record['run_id']}) is still running: it is "
@@ -187,8 +201,13 @@ def recover(path: Path = RECORD, grace_s: float = 10.0) -> list[Process]:
     for p in left:
         if _exists(p.pid) and p in processes_of(record["run_id"]):
             _signal(p.pid, signal.SIGKILL)
+    from msda.tables import unfinished_writes
+
+    removed = [t for p in left for t in unfinished_writes(path.parents[1], p.pid)]
+    for t in removed:
+        t.unlink(missing_ok=True)
     path.unlink(missing_ok=True)
-    return left
+    return Recovery(left, removed)
 
 
 def _exists(pid: int) -> bool:

@@ -39,11 +39,23 @@ def unusable(path: str | Path, problem: str) -> TableError:
     return TableError(f"{path}: {problem}; delete it and rerun snakemake to rebuild it")
 
 
+def temporary_path(path: Path, pid: int | None = None) -> Path:
+    """Where process ``pid`` (this one by default) writes ``path`` before renaming it onto
+    ``path``: beside it, hidden, named by the writer, so two writers never share one."""
+    return path.with_name(f".{path.name}.{os.getpid() if pid is None else pid}.tmp")
+
+
+def unfinished_writes(folder: str | Path, pid: int) -> list[Path]:
+    """The temporary files (`temporary_path`) process ``pid`` left under ``folder``: a
+    writer ended by a signal mid-write does not remove its own."""
+    return sorted(Path(folder).rglob(temporary_path(Path("*"), pid).name))
+
+
 def write_text(text: str, path: str | Path) -> Path:
     """Write ``text`` to ``path`` atomically (its folder created if missing); return it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp = temporary_path(path)
     try:
         tmp.write_text(text)
         os.replace(tmp, path)
@@ -93,7 +105,7 @@ def _write(table, path: str | Path, metadata: dict | None) -> None:
         merged = dict(table.schema.metadata or {})
         merged[b"msda"] = json.dumps(metadata, sort_keys=True).encode()
         table = table.replace_schema_metadata(merged)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp = temporary_path(path)
     try:
         pq.write_table(table, tmp)
         os.replace(tmp, path)
