@@ -15,7 +15,8 @@ rest by cause, the share of searched loops that converged (target 95 %) and the 
 state (target: 480 s of job time), then where the searched loops' JSBSim flights went
 (the surrogate's optima, the first polished start, the later ones) and what the later
 starts bought (the first start's optimum against the result). Every figure the README's
-"Tuning speed" paragraph quotes is one of these lines.
+"Tuning speed" paragraph quotes is one of these lines, but those of its re-tune with one
+polished start, which says how it was made.
 
     .venv/bin/python benchmarks/tuning_speed.py [--results results] [--cores 2]
 """
@@ -161,7 +162,8 @@ def main() -> None:
     )
     print("\nper state (means per case; total_s summed):")
     print(by_state.round(1).to_string())
-    stages(pd.concat(searched_rows))
+    if searched_rows:
+        stages(pd.concat(searched_rows))
 
 
 def stages(loops) -> None:
@@ -169,7 +171,8 @@ def stages(loops) -> None:
     bought: the first start's optimum (what ``polish.starts: 1`` gives, for a case's first
     searched loop) against the result. A study before the gains tables recorded the split
     prints nothing here."""
-    if "first_start_flights" not in loops or loops["first_start_flights"].isna().any():
+    recorded = "first_start_flights" in loops and loops["first_start_flights"].notna().all()
+    if loops.empty or not recorded:
         return
     later = loops["evaluations"] - loops["candidate_flights"] - loops["first_start_flights"]
     total = loops["evaluations"].sum()

@@ -262,12 +262,16 @@ def test_recover_ends_the_dead_runs_jobs_by_its_run_id_and_nothing_else(tmp_path
 
     record = _dead_record(tmp_path, "dead-run")
     orphan, bystander = _orphan("dead-run"), _orphan("another-study")
-    # what a job ended mid-write leaves: its temporary file beside the finished target
+    # what a job ended mid-write leaves: its temporary file beside the finished target; and
+    # one of a writer that had died before (a lost session), one of a writer still running
     target = tmp_path / "results" / "aero" / "baseline" / "derivatives.parquet"
     target.parent.mkdir(parents=True)
     target.write_bytes(b"finished")
-    unfinished, others = temporary_path(target, orphan.pid), temporary_path(target, bystander.pid)
-    for t in (unfinished, others):
+    died = subprocess.Popen(["true"])
+    died.wait()
+    unfinished = [temporary_path(target, orphan.pid), temporary_path(target, died.pid)]
+    others = temporary_path(target, bystander.pid)
+    for t in (*unfinished, others):
         t.write_bytes(b"half")
     try:
         assert [p.pid for p in processes_of("dead-run")] == [orphan.pid]
@@ -281,9 +285,10 @@ def test_recover_ends_the_dead_runs_jobs_by_its_run_id_and_nothing_else(tmp_path
         assert orphan.wait(timeout=10) == -signal.SIGTERM
         assert bystander.poll() is None  # another study's job is untouched
         assert not record.exists()
-        # the ended job's unfinished write is gone; the finished file and the write of a
-        # process it did not end stay
-        assert recovery.removed == [unfinished] and not unfinished.exists()
+        # the ended job's and the dead writer's unfinished writes are gone; the finished
+        # file and the write of a process still running stay
+        assert sorted(recovery.removed) == sorted(unfinished)
+        assert not any(t.exists() for t in unfinished)
         assert target.read_bytes() == b"finished" and others.exists()
     finally:
         for p in (orphan, bystander):

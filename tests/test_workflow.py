@@ -392,8 +392,12 @@ def test_the_whole_study_on_a_small_config_and_its_report(small_study, tmp_path)
     # the first start's optimum or one lower
     polished = searched["candidate_flights"] + searched["first_start_flights"]
     assert (polished <= searched["evaluations"]).all()
-    assert searched["result_start"].between(1, 3).all()
+    config, _ = load(results.parent / "config" / "config.yaml")
+    assert searched["result_start"].between(1, config["tuning"]["refine"]["polish"]["starts"]).all()
     assert (searched["first_start_j"] >= searched["loop_j_after"]).all()
+    refined = searched[searched["refined"]]  # their J is the search's result
+    first = refined["result_start"] == 1
+    assert (first == (refined["first_start_j"] == refined["loop_j_after"])).all()
     assert (gains.loc[gains["starts"] == 0, "result_start"] == 0).all()
     # a refined loop whose final flight holds has its gain margin, within the limit
     margined = gains["refined"] & ~gains["departed"]

@@ -20,8 +20,8 @@ control's CL, CY, Cl, Cm, Cn (and CDff, e) per degree, as AVL prints them; momen
 file's Xref, Yref, Zref (docs/vlm.md).
 
 ``msda recover [FOLDER]`` ends the job processes a snakemake killed in FOLDER left running,
-found by the run id it recorded (`msda.run`), removes the temporary files those it ended
-mid-write left, and unlocks the folder.
+found by the run id it recorded (`msda.run`), removes the temporary files of writers no
+longer running (a job ended mid-write leaves one), and unlocks the folder.
 """
 
 from __future__ import annotations
@@ -128,7 +128,10 @@ def _recover(args: argparse.Namespace) -> int:
         print(f"ended pid {process.pid}: {process.command}")
     for unfinished in recovery.removed:
         print(f"removed its unfinished write {unfinished}")
-    print(f"{folder}: {len(recovery.ended)} process(es) the dead run left were ended")
+    print(
+        f"{folder}: {len(recovery.ended)} process(es) the dead run left were ended, "
+        f"{len(recovery.removed)} unfinished write(s) removed"
+    )
     unlock = subprocess.run(
         [sys.executable, "-m", "snakemake", "--unlock"], cwd=folder, capture_output=True, text=True
     )
@@ -185,7 +188,9 @@ def main(argv: list[str] | None = None) -> int:
     check.add_argument("results", help="results folder holding manifest.json")
     check.set_defaults(run=_verify)
     rescue = commands.add_parser(
-        "recover", help="end the jobs a killed snakemake left running, and unlock the folder"
+        "recover",
+        help="end the jobs a killed snakemake left running, remove their unfinished writes, "
+        "and unlock the folder",
     )
     rescue.add_argument("folder", nargs="?", default=".", help="the study folder (default .)")
     rescue.add_argument(

@@ -10,10 +10,10 @@ If the snakemake process itself is killed (``kill -9``, the out-of-memory killer
 session), the jobs it was running live on as orphans. `recover` finds them by the recorded
 run id in their environment, never by their names (another study may run on the same machine
 under another run id), ends them (SIGTERM, then SIGKILL after a grace period), removes the
-temporary files that those of them ended mid-write left beside their targets (named by the
-writer's pid: `msda.tables.temporary_path`) and the record; ``msda recover`` then unlocks
-the folder for the next run. `start` makes the
-same check, so a new run never starts beside the orphans of a dead one. Linux only
+temporary files that writers no longer running left beside their targets (named by the
+writer's pid: `msda.tables.temporary_path`; a job ended mid-write leaves one) and the
+record; ``msda recover`` then unlocks the folder for the next run. `start` makes the same
+check, so a new run never starts beside the orphans of a dead one. Linux only
 (``/proc``); on a cluster the jobs are batch jobs of their own (see the README). Process
 groups are not used: snakemake started by ``make`` or a script shares its parent's group,
 which ending the group would end too.
@@ -31,10 +31,14 @@ import uuid
 from dataclasses import dataclass
 from pathlib import Path
 
+from msda.tables import temporary_files, write_text
+
 #: The environment variable that carries the run id into every job process.
 RUN_ID_VARIABLE = "MSDA_RUN_ID"
-#: The run record, relative to the folder snakemake runs in.
-RECORD = Path("results/logs/run.json")
+#: The results folder, relative to the folder snakemake runs in.
+RESULTS = Path("results")
+#: The run record, in it.
+RECORD = RESULTS / "logs" / "run.json"
 
 
 class RunError(RuntimeError):
@@ -49,9 +53,17 @@ class Process:
 
 @dataclass(frozen=True)
 class Recovery:
-    """What `recover` did: the processes it ended and the unfinished writes of theirs it
-    removed (a job ended mid-write leaves its temporary file; the file it was writing is
-    untouched, so nothing finished is lost)."""
+    """What `recover` did.
+
+    Attributes
+    ----------
+    ended : list of Process
+        The dead run's job processes it ended.
+    removed : list of Path
+        The temporary files of writers no longer running that it removed from the results
+        folder (a job ended mid-write leaves its own; the file it was writing is untouched,
+        so nothing finished is lost).
+    """
 
     ended: list[Process]
     removed: list[Path]
@@ -151,8 +163,6 @@ def start(path: Path = RECORD) -> dict:
         "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }
     os.environ[RUN_ID_VARIABLE] = record["run_id"]
-    from msda.tables import write_text
-
     write_text(json.dumps(record, indent=1, sort_keys=True) + "\n", path)
     return record
 
@@ -165,14 +175,15 @@ def finish(path: Path = RECORD) -> None:
 
 
 def recover(path: Path = RECORD, grace_s: float = 10.0) -> Recovery:
-    """End the job processes a dead run left, remove the unfinished writes they left in the
-    results folder the record lies in (``results/logs/run.json``), and remove the record.
+    """End the job processes a dead run left, remove the unfinished writes of every writer
+    no longer running from the results folder the record lies in (`RECORD`), and remove
+    the record.
 
     Returns
     -------
     Recovery
         The processes ended (none if the run left none, or there is no record) and the
-        temporary files of theirs removed.
+        temporary files removed.
 
     Raises
     ------
@@ -201,9 +212,9 @@ def recover(path: Path = RECORD, grace_s: float = 10.0) -> Recovery:
     for p in left:
         if _exists(p.pid) and p in processes_of(record["run_id"]):
             _signal(p.pid, signal.SIGKILL)
-    from msda.tables import unfinished_writes
-
-    removed = [t for p in left for t in unfinished_writes(path.parents[1], p.pid)]
+    # a writer still running may yet rename its file into place; any other never will
+    results = path.parents[len(RECORD.relative_to(RESULTS).parts) - 1]  # RECORD's RESULTS
+    removed = [t for t, pid in temporary_files(results).items() if not _exists(pid)]
     for t in removed:
         t.unlink(missing_ok=True)
     path.unlink(missing_ok=True)

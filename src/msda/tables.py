@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -39,16 +40,26 @@ def unusable(path: str | Path, problem: str) -> TableError:
     return TableError(f"{path}: {problem}; delete it and rerun snakemake to rebuild it")
 
 
-def temporary_path(path: Path, pid: int | None = None) -> Path:
+def temporary_path(path: str | Path, pid: int | None = None) -> Path:
     """Where process ``pid`` (this one by default) writes ``path`` before renaming it onto
     ``path``: beside it, hidden, named by the writer, so two writers never share one."""
+    path = Path(path)
     return path.with_name(f".{path.name}.{os.getpid() if pid is None else pid}.tmp")
 
 
-def unfinished_writes(folder: str | Path, pid: int) -> list[Path]:
-    """The temporary files (`temporary_path`) process ``pid`` left under ``folder``: a
+#: `temporary_path`'s names, the writer's pid captured
+_TEMPORARY = re.compile(r"\..+\.(\d+)\.tmp")
+
+
+def temporary_files(folder: str | Path) -> dict[Path, int]:
+    """Every temporary file (`temporary_path`) under ``folder``, with its writer's pid: a
     writer ended by a signal mid-write does not remove its own."""
-    return sorted(Path(folder).rglob(temporary_path(Path("*"), pid).name))
+    found = {}
+    for path in sorted(Path(folder).rglob(".*.tmp")):
+        match = _TEMPORARY.fullmatch(path.name)
+        if match:
+            found[path] = int(match.group(1))
+    return found
 
 
 def write_text(text: str, path: str | Path) -> Path:

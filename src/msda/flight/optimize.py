@@ -256,13 +256,15 @@ class LoopRefinement:
     and their number.
 
     Where the JSBSim flights went: ``candidate_flights`` to the surrogate's optima and the
-    warm start, ``first_start_flights`` to polishing the first (best) start, on to the last
-    step, the rest of ``evaluations`` to the later starts. ``first_start_j`` is where the
-    first start's polish ended: the result ``polish.starts: 1`` gives, at
-    ``candidate_flights + first_start_flights``, where the case's loops searched before
-    this one ended at their first starts too (otherwise they hold other gains).
-    ``result_start`` numbers the start the result came from (1 for the first; 0 for a loop
-    not searched).
+    warm start, ``first_start_flights`` to polishing the first (best) start (on to the last
+    step, unless the budget ran out first), the rest of ``evaluations`` to the later
+    starts. ``first_start_j`` is where the first start's polish ended: the result
+    ``polish.starts: 1`` gives, at ``candidate_flights + first_start_flights``, given the
+    same warm start and the same gains on the loops searched before this one (a study run
+    with one start changes them where they, or the baseline geometry's loops that give the
+    warm start, ended at a later start). ``result_start`` numbers the start the search's
+    result came from (1 for the first; 0 for a loop not searched); a loop that keeps its
+    gains because that result is not lower still names it.
     """
 
     loop: str
@@ -527,9 +529,9 @@ def refine_loop(
         # lower by what the convergence test counts, as a poll point must be
         return best is None or j < best[0].j - lower(best[0].j)
 
+    account.candidate_flights = account.evaluations
     # (search result, its gains, its start's number): a widening between two results
     # changes the coordinates
-    account.candidate_flights = account.evaluations
     best = cut = None
     for k, i in enumerate(chosen):
         z = flown_z[i] if box is start_box else box.point(start_box.gains(flown_z[i]))
