@@ -386,14 +386,15 @@ def test_the_whole_study_on_a_small_config_and_its_report(small_study, tmp_path)
     # a converged result stopped on its own test; starts left unfinished are counted
     converged = searched[searched["converged"]]
     assert converged["stop_reason"].str.startswith("converged").all()
-    assert searched["unfinished_starts"].between(0, 3).all()
+    config, _ = load(results.parent / "config" / "config.yaml")
+    polish_starts = config["tuning"]["refine"]["polish"]["starts"]
+    assert searched["unfinished_starts"].between(0, polish_starts).all()
     assert (gains.loc[gains["starts"] == 0, "unfinished_starts"] == 0).all()
     # where the flights went: candidates, the first start, the later ones; the result is
     # the first start's optimum or one lower
     polished = searched["candidate_flights"] + searched["first_start_flights"]
     assert (polished <= searched["evaluations"]).all()
-    config, _ = load(results.parent / "config" / "config.yaml")
-    assert searched["result_start"].between(1, config["tuning"]["refine"]["polish"]["starts"]).all()
+    assert searched["result_start"].between(1, polish_starts).all()
     assert (searched["first_start_j"] >= searched["loop_j_after"]).all()
     refined = searched[searched["refined"]]  # their J is the search's result
     first = refined["result_start"] == 1
