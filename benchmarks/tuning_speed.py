@@ -162,8 +162,7 @@ def main() -> None:
     )
     print("\nper state (means per case; total_s summed):")
     print(by_state.round(1).to_string())
-    if searched_rows:
-        stages(pd.concat(searched_rows))
+    stages(pd.concat(searched_rows))
 
 
 def stages(loops) -> None:
