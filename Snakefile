@@ -1,5 +1,6 @@
 # msda: multistate design analysis of a twin-engine aircraft.
-# A table of contents; the rules live in workflow/rules/, one file per stage.
+# A table of contents; the rules live in workflow/rules/, each file named for its rules, in
+# the order the DAG runs them (docs/developing.md).
 from snakemake.utils import min_version, validate
 
 import msda.config
@@ -39,11 +40,15 @@ onerror:
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/aircraft.smk"
-include: "workflow/rules/flight.smk"
+include: "workflow/rules/aero.smk"
+include: "workflow/rules/flight_model.smk"
+include: "workflow/rules/tune.smk"
+include: "workflow/rules/fly.smk"
+include: "workflow/rules/linear.smk"
+include: "workflow/rules/flying_qualities.smk"
 include: "workflow/rules/reliability.smk"
 include: "workflow/rules/report.smk"
-include: "workflow/rules/variants.smk"
+include: "workflow/rules/comparison.smk"
 include: "workflow/rules/manifests.smk"
 
 

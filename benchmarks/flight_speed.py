@@ -41,7 +41,7 @@ def main() -> None:
     from msda.flight.restart import apply_trim
     from msda.flight.scenario import Scenario
     from msda.flight.simulate import FlightSettings
-    from msda.flight.trim import read_trim
+    from msda.flight.trim_result import read_trim
 
     imports = time.perf_counter() - start
     config, study = load(ROOT / "config" / "config.yaml")

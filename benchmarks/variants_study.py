@@ -48,7 +48,7 @@ def main() -> None:
     parser.add_argument("--dest", type=Path, help="run here (kept); default a scratch folder")
     args = parser.parse_args()
 
-    from msda.report.comparison import label_agreement
+    from msda.report.variant_comparison import label_agreement
     from msda.tables import read_table
     from msda.variants import MAIN
 

@@ -278,7 +278,7 @@ flight:
     max_abs_rate_deg_s: 120.0
     min_agl_ft: 0.0
 
-# Ziegler-Nichols gains from relay experiments (msda.flight.tuning). Relay amplitudes are in
+# Ziegler-Nichols gains from relay experiments (msda.tuning.relay). Relay amplitudes are in
 # the effector's unit: rad of deflection, or throttle fraction for differential thrust.
 tuning:
   zn_rule: classic                # classic, some_overshoot or no_overshoot
@@ -301,7 +301,7 @@ tuning:
       duration_s: 80.0
       settle_s: 20.0
       amplitude: {elevator: 0.035}
-  # Refinement of the Ziegler-Nichols gains to a verified local optimum (msda.flight.optimize,
+  # Refinement of the Ziegler-Nichols gains to a verified local optimum (msda.tuning.refinement,
   # docs/method.md#refinement): a global multi-start search on the linear surrogate, then a
   # pattern search in JSBSim at the study's step that ends on a failed poll along the gains
   # and along as many turned directions. A loop is
@@ -329,7 +329,7 @@ tuning:
       integral_time_s: 2.0
       derivative_time_s: 1.0
     abandon_factor: 10.0          # a candidate start's flight stops once proven this x worse than the best
-    surrogate:                    # the global stage (msda.flight.surrogate)
+    surrogate:                    # the global stage (msda.tuning.surrogate)
       dt_s: 0.016666666666666666  # its step, 1/60 s; JSBSim at the study's step decides
       screen_points: 256          # uniform random points the starts are chosen from
       distinct: 0.1               # starts and candidates at least this far apart (normalized, max-norm)
@@ -344,7 +344,7 @@ tuning:
       decrease: 1.0e-4            # a poll point must lower J by this (relative) to count,
       resolution: 0.001           # and by the J of an RMS error of this x the loop's tolerance
       max_flights: 1000           # JSBSim flights per loop; spent before the result is certified, it is not converged
-  # The gain margin of each refined loop's final gains (msda.flight.margins,
+  # The gain margin of each refined loop's final gains (msda.tuning.margins,
   # docs/method.md#gain-margin): its PID gains times a factor up and down, flown in JSBSim,
   # the largest factor that does not depart found by bisection. MIL-F-9490D asks 6 dB of
   # gain margin of a flight control loop; a margin below it is named in the summary.
@@ -352,7 +352,7 @@ tuning:
     limit_db: 6.0                 # the largest factor tried, up and down (dB)
     resolution_db: 0.1            # the bisection's bracket at its end (dB)
 
-# Reachability of the linearized aircraft (msda.flight.reachability, docs/method.md#reachability). The
+# Reachability of the linearized aircraft (msda.linear.reachability, docs/method.md#reachability). The
 # state is scaled by what counts as a significant change of each quantity, the inputs by
 # their authority; the distance to the nearest unreachable pair is judged against the linear
 # model's own error, measured per geometry (rule linear_error), not against a set tolerance.
@@ -365,12 +365,12 @@ reachability:
 # docs/method.md#public-king-air-200-data): compared, never tuned to. All at the maximum
 # take-off weight (aircraft.max_takeoff_weight_lb, 12,500 lb), gear and flaps up.
 checks:
-  stall:                        # 1-g stall, flaps up, idle (msda.flight.stall)
+  stall:                        # 1-g stall, flaps up, idle (msda.qualities.stall_speed)
     altitude_ft: 0.0
     throttle: 0.0               # idle: the electric engine's zero shaft power
     published_kcas: 102.0       # 102 KCAS (99 KIAS)
     target_percent: 5.0
-  vmca:                         # static minimum control speed, either engine failed (msda.flight.vmca)
+  vmca:                         # static minimum control speed, either engine failed (msda.qualities.vmca)
     altitude_ft: 0.0
     bank_deg: 5.0               # 14 CFR 23.149(a): at most 5 deg toward the operating engine
     throttle: 1.0               # take-off power on the operating engine
@@ -381,7 +381,7 @@ checks:
     target_percent: 10.0
     # the downward speed search: from start x VS to floor x VS in steps of step_kt
     search: {start_stall_ratio: 1.3, floor_stall_ratio: 0.6, step_kt: 5.0}
-  climb:                        # straight climbs at full throttle (msda.flight.steady)
+  climb:                        # straight climbs at full throttle (msda.qualities.steady)
     altitude_ft: 0.0
     airspeed_kcas: 122.0        # VYSE, 122 KCAS (121 KIAS), published for one engine inoperative
     published_fpm: {both_engines: 2450.0, one_engine: 740.0}   # one engine: its propeller feathered

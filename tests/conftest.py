@@ -118,8 +118,8 @@ def baseline(base_config, baseline_model, tmp_path_factory):
     from msda.aircraft.interface import aircraft_folder
     from msda.aircraft.jsbsim_model import AeroTables
     from msda.config import check
-    from msda.flight.airframe import build_flight_model
-    from msda.flight.trim import write_trim
+    from msda.flight.flight_model import build_flight_model
+    from msda.flight.trim_result import write_trim
 
     c, m = base_config, baseline_model
     root = tmp_path_factory.mktemp("jsbsim")
@@ -162,9 +162,9 @@ CI_CONFIG = ROOT / ".test" / "config" / "config.yaml"
 @pytest.fixture(scope="session")
 def linear_model(base_config, baseline):
     """The baseline's linear model as the aircraft job writes and the tune job reads it."""
-    from msda.flight.linearize import linear_table, linearize, read_linear_model
     from msda.flight.simulate import load_fdm
-    from msda.flight.trim import read_trim
+    from msda.flight.trim_result import read_trim
+    from msda.linear.linearize import linear_table, linearize, read_linear_model
     from msda.tables import write_table
 
     folder, trim_path, _ = baseline
@@ -177,8 +177,8 @@ def linear_model(base_config, baseline):
 def study_surrogate(config: dict, baseline, model, state_name: str, dt_s: float | None = None):
     """One baseline case (`open_study_case`) and its surrogate, as the tune job builds it,
     at ``dt_s`` (the study's step by default)."""
-    from msda.flight.surrogate import case_surrogate
-    from msda.flight.trim import read_trim
+    from msda.flight.trim_result import read_trim
+    from msda.tuning.surrogate import case_surrogate
 
     case = open_study_case(config, baseline, state_name)
     surrogate = case_surrogate(

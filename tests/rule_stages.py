@@ -18,8 +18,8 @@ MARKOV_AND_DOWNSTREAM = (
     "summary",
 )
 FLIGHT_AND_DOWNSTREAM = (
-    "aircraft",
-    "derivatives",
+    "flight_model",
+    "model_derivatives_table",
     "tune",
     "fly",
     "linear_error",

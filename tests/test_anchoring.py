@@ -13,8 +13,8 @@ from test_sideslip import total, value
 from msda.aircraft import aero, anchoring
 from msda.aircraft import jsbsim_model as jm
 from msda.config import check
-from msda.flight import probes
 from msda.flight import restart as R
+from msda.qualities import probes
 
 #: The paper's Table 2 as printed (J. Aircraft 49(3), 2012): per rad, the three control
 #: derivatives per degree. Restated here so the test does not read its reference from the
@@ -132,11 +132,11 @@ def test_jsbsim_flies_table2_on_the_anchored_baseline(
     baseline_model, base_config, table2, tmp_path
 ):
     """The anchored baseline built and trimmed as the aircraft rule builds it
-    (`msda.flight.airframe.build_flight_model` with an anchor), its derivatives probed in
+    (`msda.flight.flight_model.build_flight_model` with an anchor), its derivatives probed in
     JSBSim at the trim: Table 2's, within the 0.65 % the flight model keeps to the aero
     stage's own (tests/test_trim.py), the scalar ones to 0.1 %."""
     from msda.aircraft.interface import aircraft_folder
-    from msda.flight.airframe import Anchor, build_flight_model
+    from msda.flight.flight_model import Anchor, build_flight_model
 
     c, m = base_config, baseline_model
     fdm, start, tables = build_flight_model(

@@ -10,11 +10,11 @@ import math
 import pytest
 from conftest import control_limits, governor, load_airframe
 
-from msda.flight.flying_qualities import Checks, cg_shift_ft
-from msda.flight.stall import stall
-from msda.flight.steady import Engines, SteadyFlight
 from msda.flight.trim import straight_climb, trim
-from msda.flight.vmca import vmca
+from msda.qualities.flying_qualities import Checks, cg_shift_ft
+from msda.qualities.stall_speed import stall
+from msda.qualities.steady import Engines, SteadyFlight
+from msda.qualities.vmca import vmca
 
 CLIMB = ("udot", "vdot", "wdot", "pdot", "qdot", "rdot")
 START = {"alpha": 0.09, "beta": 0.0, "gamma": 0.09, "elevator": 0.0, "aileron": 0.0, "rudder": 0.0}

@@ -1,5 +1,5 @@
-"""The comparison of model variants with the main model (msda.report.comparison) and the
-attribution of a disagreement to one Table 2 entry (msda.flight.attribution):
+"""The comparison of model variants with the main model (msda.report.variant_comparison) and the
+attribution of a disagreement to one Table 2 entry (msda.comparison.attribution):
 docs/method.md#the-comparison. References: hand-ranked lists (competition ranking, ties and
 zeros equal), hand-computed fractions, hand-ordered plans."""
 
@@ -9,8 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msda.flight import attribution as A
-from msda.report import comparison as C
+from msda.comparison import attribution as A
+from msda.report import variant_comparison as C
 
 
 @pytest.mark.parametrize(
@@ -206,7 +206,7 @@ def test_the_summary_names_the_measured_cause_and_only_a_measured_one(table):
     account = {
         "overlay": ["anchoring.table2"],
         "sections": ["anchoring"],
-        "rerun": ["aircraft"],
+        "rerun": ["flight_model"],
         "anchors_table2": True,
     }
     text = C.comparison_markdown(table, A.attribution_table(rows), {"paper": account}, 4)

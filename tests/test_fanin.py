@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msda.flight.reachability import available_inputs, reachability, scaled
+from msda.linear.reachability import available_inputs, reachability, scaled
 from msda.reliability.expected import expected_table, performance_table
 from msda.reliability.sensitivity import difference, normalized, sensitivity_table
 from msda.report.manifest import seal, verify, write_manifest

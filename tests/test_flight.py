@@ -13,7 +13,7 @@ from msda.aircraft.interface import aircraft_folder
 from msda.flight.gains import Gains
 from msda.flight.metrics import flight_metrics
 from msda.flight.simulate import Departure, load_fdm
-from msda.flight.tuning import RelaySettings, limit_cycle, tune_case
+from msda.tuning.relay import RelaySettings, limit_cycle, tune_case
 
 
 @pytest.fixture(scope="module")

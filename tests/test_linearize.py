@@ -13,10 +13,10 @@ from conftest import AIRFRAME_DT_S
 from scipy.linalg import expm
 
 from msda.aircraft.properties import surface_trim
-from msda.flight.linearize import INPUTS, STATES, kinematics, linearize
 from msda.flight.restart import apply_trim
 from msda.flight.simulate import load_fdm
-from msda.flight.trim import read_trim
+from msda.flight.trim_result import read_trim
+from msda.linear.linearize import INPUTS, STATES, kinematics, linearize
 
 BODY = {
     "U": "velocities/u-fps",

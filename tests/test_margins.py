@@ -1,4 +1,4 @@
-"""The gain margin of a tuned loop (`msda.flight.margins`) against departure boundaries
+"""The gain margin of a tuned loop (`msda.tuning.margins`) against departure boundaries
 known in closed form, and on the real King Air against flights of the factors it reports."""
 
 import math
@@ -8,10 +8,10 @@ import pytest
 
 from msda.flight.case import Case
 from msda.flight.gains import Gains
-from msda.flight.margins import GainMargin, MarginSettings, factor, gain_margin, loop_margins
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import Flight
 from msda.flight.states import FlightState
+from msda.tuning.margins import GainMargin, MarginSettings, factor, gain_margin, loop_margins
 
 SETTINGS = MarginSettings(limit_db=6.0, resolution_db=0.1)
 
@@ -94,7 +94,7 @@ def test_the_margins_hold_on_the_real_king_air(base_config, baseline, linear_mod
     limit does not depart."""
     from conftest import study_surrogate
 
-    from msda.flight.tuning import RelaySettings, tune_case
+    from msda.tuning.relay import RelaySettings, tune_case
 
     case, _ = study_surrogate(base_config, baseline, linear_model, "S3")
     tuned = tune_case(case, RelaySettings.from_config(base_config["tuning"]))

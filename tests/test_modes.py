@@ -10,10 +10,10 @@ import pytest
 from conftest import governor, load_airframe
 from conftest import scenario as typed_scenario
 
-from msda.flight import milf8785c as mil
-from msda.flight.linearize import INPUTS, STATES, LinearModel, linearize
-from msda.flight.modes import RIGID_BODY, identify, normal_acceleration_sensitivity
 from msda.flight.trim import straight_climb, trim
+from msda.linear.linearize import INPUTS, STATES, LinearModel, linearize
+from msda.linear.modes import RIGID_BODY, identify, normal_acceleration_sensitivity
+from msda.qualities import milf8785c as mil
 
 #: Known modes: eigenvalue and the rigid-body states its eigenvector lives in (with weights).
 #: The Dutch roll is faster than the short period and the roll slower than the spiral, so

@@ -1,4 +1,4 @@
-"""The gain refinement (`msda.flight.optimize`) on analytic plants, where the optimum is
+"""The gain refinement (`msda.tuning.refinement`) on analytic plants, where the optimum is
 known, and on the real King Air, where Ziegler-Nichols is poor or the case cannot be
 controlled."""
 
@@ -11,14 +11,15 @@ import pytest
 from conftest import control_limits, study_surrogate
 
 from msda.flight.case import Case
-from msda.flight.gains import Gains, gains_table
-from msda.flight.margins import GainMargin
-from msda.flight.optimize import Box, RefineSettings, initial_box, refine_case
+from msda.flight.gains import Gains
 from msda.flight.scenario import Scenario
-from msda.flight.search import pattern_search
 from msda.flight.simulate import COLUMN_INDEX, Flight
 from msda.flight.states import FlightState
-from msda.flight.tuning import RelayResult, TunedLoop
+from msda.tuning.gains_table import gains_table
+from msda.tuning.margins import GainMargin
+from msda.tuning.refinement import Box, RefineSettings, initial_box, refine_case
+from msda.tuning.relay import RelayResult, TunedLoop
+from msda.tuning.search import pattern_search
 
 BANK_SET_DEG = 30.0
 STATE = FlightState("T", frozenset(), {"airspeed": None, "bank": "aileron", "yaw": None}, "left")
@@ -379,7 +380,7 @@ def test_every_refined_row_records_its_convergence_margin_and_both_flights_depar
 
 def _study_refine(base_config, baseline, linear_model, state, **changes):
     from msda.flight.loops import authorities
-    from msda.flight.tuning import RelaySettings, tune_case
+    from msda.tuning.relay import RelaySettings, tune_case
 
     config = copy.deepcopy(base_config)
     config["tuning"]["refine"].update(changes)

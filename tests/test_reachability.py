@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from conftest import AIRFRAME_DT_S, control_limits
 
-from msda.flight.linearize import (
+from msda.flight.loops import authorities
+from msda.linear.linearize import (
     INPUT_STEPS,
     INPUTS,
     STATE_STEPS,
@@ -15,8 +16,7 @@ from msda.flight.linearize import (
     LinearModel,
     linearize,
 )
-from msda.flight.loops import authorities
-from msda.flight.reachability import (
+from msda.linear.reachability import (
     INDISTINGUISHABLE,
     LINEARIZATION_ONLY,
     ROBUST,
@@ -176,7 +176,7 @@ def test_error_steps_are_a_tenth_and_a_significant_change():
 @pytest.fixture(scope="module")
 def turn_models(baseline):
     from msda.flight.simulate import load_fdm
-    from msda.flight.trim import read_trim
+    from msda.flight.trim_result import read_trim
 
     folder, trim_path, _ = baseline
     fdm, start = load_fdm(folder, AIRFRAME_DT_S), read_trim(trim_path)

@@ -29,9 +29,10 @@ from msda.flight.metrics import case_metrics
 from msda.flight.restart import initial_state_xml, trim_state
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import FlightSettings, load_fdm
-from msda.flight.trim import TrimCondition, read_trim, trim, write_trim
-from msda.flight.tuning import RelaySettings, tune_case
+from msda.flight.trim import trim
+from msda.flight.trim_result import TrimCondition, read_trim, write_trim
 from msda.tables import read_table
+from msda.tuning.relay import RelaySettings, tune_case
 
 STATES = ("N", "S1", "S2", "S3", "S4", "S5", "S6", "S7")
 RELATIVE_TOLERANCE = 1e-6

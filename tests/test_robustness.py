@@ -21,7 +21,7 @@ from slurm_check import job_counts
 from workflow_copy import assert_same_files, copy_workflow, result_files, snakemake
 
 from msda.flight.gains import read_gains
-from msda.flight.trim import read_trim
+from msda.flight.trim_result import read_trim
 from msda.tables import TableError, read_metadata, read_table, write_table
 
 # ------------------------------------------------------------------ readers (fast)
@@ -228,7 +228,7 @@ def test_missing_intermediates_are_reported_and_rebuilt(small_study, tmp_path):
     plan = snakemake(work, "-n", "--rerun-triggers", "mtime", "--quiet", "rules")
     assert plan.returncode == 0, plan.stderr
     counts = job_counts(plan.stdout + plan.stderr)
-    assert (counts["aircraft"], counts["tune"], counts["manifest"]) == (1, len(gains), 1)
+    assert (counts["flight_model"], counts["tune"], counts["manifest"]) == (1, len(gains), 1)
     run = snakemake(work, "-c2", "--rerun-triggers", "mtime", timeout=1200)
     assert run.returncode == 0, run.stderr[-3000:]
     assert_same_files(result_files(small_study), result_files(work))

@@ -24,7 +24,7 @@ from msda.aircraft.fin import (
     stall_beta_deg,
 )
 from msda.aircraft.geometry import Body, Planform
-from msda.aircraft.stall import blend_for_peak, stall_curves
+from msda.aircraft.stall_blend import blend_for_peak, stall_curves
 
 STABILITY = sideslip.STABILITY_COLUMNS
 #: The table's slopes at zero against the derivatives: the issue's requirement.

@@ -17,6 +17,7 @@ from msda.aircraft import sideslip
 from msda.aircraft.propeller import PropellerDesign
 from msda.flight import restart as R
 from msda.flight import trim as T
+from msda.flight import trim_result as TR
 from msda.flight.restart import body_state, set_initial_state
 
 
@@ -141,7 +142,7 @@ def test_each_propeller_follows_its_engine(fdm, base_config, baseline_model):
     sin(beta)."""
     tr = T.trim(
         fdm,
-        T.TrimCondition(
+        TR.TrimCondition(
             5000.0,
             140.0,
             bank_deg=0.0,

@@ -1,4 +1,4 @@
-"""The refinement's surrogate (`msda.flight.surrogate`) against independent references: the
+"""The refinement's surrogate (`msda.tuning.surrogate`) against independent references: the
 exact solution of a linear system for its integration, JSBSim's own step recursions for its
 controller, and the JSBSim flight of the same case for the closed loop."""
 
@@ -11,8 +11,8 @@ from conftest import study_surrogate
 
 from msda.flight.gains import Gains
 from msda.flight.metrics import tracking_cost
-from msda.flight.search import directions, distinct, multistart, pattern_search
-from msda.flight.surrogate import KEPT, EngineCut, Integration
+from msda.tuning.search import directions, distinct, multistart, pattern_search
+from msda.tuning.surrogate import KEPT, EngineCut, Integration
 
 
 def test_integration_converges_to_the_matrix_exponential():

@@ -11,9 +11,10 @@ from conftest import scenario as typed_scenario
 
 from msda.aircraft import jsbsim_model as jm
 from msda.aircraft import properties as prop
-from msda.flight import probes
 from msda.flight import restart as R
 from msda.flight import trim as T
+from msda.flight import trim_result as TR
+from msda.qualities import probes
 from msda.units import G_FT_S2
 
 NAME = AIRFRAME_NAME
@@ -130,8 +131,8 @@ def test_climbing_turn_trim_is_converged_and_steady(turn, airframe_root, scenari
 
 def test_restart_from_trim_is_repeatable_and_the_trim_file_round_trips(turn, fdm, tmp_path):
     tr, _ = turn
-    path = T.write_trim(tr, tmp_path / "trim.json")
-    back = T.read_trim(path)
+    path = TR.write_trim(tr, tmp_path / "trim.json")
+    back = TR.read_trim(path)
     assert back == tr
     props = ["attitude/phi-deg", "velocities/vc-kts", "position/h-sl-ft", "velocities/r-rad_sec"]
     R.apply_trim(fdm, tr)
@@ -244,7 +245,7 @@ def test_engine_out_climb_is_trimmed_with_the_rudder_toward_the_live_engine(fdm,
 def test_windmilling_drag_lies_between_feathered_and_stopped(fdm, baseline_model, prop_governor):
     tr = T.trim(
         fdm,
-        T.TrimCondition(
+        TR.TrimCondition(
             5000.0,
             140.0,
             bank_deg=0.0,
@@ -277,4 +278,4 @@ def test_flight_path_helpers():
     p, q, r = T.turn_body_rates(theta, phi, 0.07)
     assert math.sqrt(p * p + q * q + r * r) == pytest.approx(0.07)
     with pytest.raises(ValueError):
-        T.TrimCondition(5000.0, 140.0, bank_deg=30.0, beta_deg=None).unknowns()
+        TR.TrimCondition(5000.0, 140.0, bank_deg=30.0, beta_deg=None).unknowns()

@@ -46,7 +46,7 @@ def model_jobs(geometries: int, cases: int, rules) -> dict[str, int]:
     """The jobs of ``rules``, written out from workflow/rules/*.smk (not from msda.variants):
     per geometry the lattice, the aircraft and its linear-model and flying-qualities jobs; per
     case tuning and flight; one of every fan-in."""
-    per = {"aero": geometries, "aircraft": geometries, "linear_error": geometries}
+    per = {"aero": geometries, "flight_model": geometries, "linear_error": geometries}
     per |= {"flying_qualities": geometries, "tune": cases, "fly": cases}
     return {rule: per.get(rule, 1) for rule in rules}
 
@@ -142,7 +142,7 @@ def test_the_ci_config_runs_from_dot_test(tmp_path):
     assert run.returncode == 0, run.stderr
     counts = job_counts(run.stdout + run.stderr)
     # the main model's and the paper_table2 variant's: the lattice is the main model's alone
-    assert (counts["aero"], counts["aircraft"], counts["tune"], counts["fly"]) == (3, 6, 48, 48)
+    assert (counts["aero"], counts["flight_model"], counts["tune"], counts["fly"]) == (3, 6, 48, 48)
 
 
 def test_lint_asks_only_for_conda_or_container():
@@ -443,21 +443,21 @@ def test_the_variant_and_the_comparison_on_a_small_config(small_study, tmp_path)
     from test_anchoring import PRINTED
 
     from msda.aircraft.anchoring import REFERENCE
-    from msda.report.comparison import magnitude_ranks
+    from msda.report.variant_comparison import magnitude_ranks
 
     results = small_study / "results"
     variant = results / "variants" / "paper_table2"
     held = {p.name for p in variant.iterdir()}
-    assert {"aircraft", "gains", "flights", "derivatives.parquet", "manifest.json"} <= held
+    assert {"aircraft", "gains", "flights", "model_derivatives.parquet", "manifest.json"} <= held
     assert not held & {"aero", "markov", "figures/geometries.png"}
     assert not any(p.is_symlink() for p in variant.rglob("*"))
-    built = pd.read_parquet(variant / "derivatives.parquet").set_index("geometry")
+    built = pd.read_parquet(variant / "model_derivatives.parquet").set_index("geometry")
     assert list(built.index) == ["baseline", "wing_span_low", "wing_span_high"]
     assert (built["anchoring"] == "table2").all()
     for key, printed in PRINTED.items():
         assert built.loc["baseline", key] == pytest.approx(printed, rel=1e-12), key
     # the main model's aircraft are built from msda's own derivatives, the lattice's
-    own = pd.read_parquet(results / "derivatives.parquet").set_index("geometry")
+    own = pd.read_parquet(results / "model_derivatives.parquet").set_index("geometry")
     lattice = pd.read_parquet(results / "aero/derivatives.parquet").set_index("geometry")
     assert (own["anchoring"] == "none").all()
     assert own.loc["baseline", "Cma"] == lattice.loc["baseline", "Cma"] != PRINTED["Cma"]
@@ -517,7 +517,7 @@ def test_rerunning_one_case_in_a_fresh_clone_and_bringing_the_fan_in_up_to_date(
     target = "results/flights/wing_span_low/S4.parquet"
     # without the flag, the missing records make Snakemake redo the case's whole chain
     plain = snakemake(work, "-n", "-f", target)
-    assert job_counts(plain.stdout) == {"aero": 2, "aircraft": 2, "tune": 2, "fly": 1}
+    assert job_counts(plain.stdout) == {"aero": 2, "flight_model": 2, "tune": 2, "fly": 1}
     recipe = ("-f", target, "--rerun-triggers", "mtime")
     assert job_counts(snakemake(work, "-n", *recipe).stdout) == {"fly": 1}
     run = snakemake(work, "-c2", *recipe)

@@ -157,8 +157,8 @@ def build_aircraft(
     """
     from msda.aircraft.anchoring import table2_per_rad
     from msda.aircraft.jsbsim_model import AeroTables
-    from msda.flight.airframe import Anchor, build_flight_model
-    from msda.flight.trim import write_trim
+    from msda.flight.flight_model import Anchor, build_flight_model
+    from msda.flight.trim_result import write_trim
 
     aero = analyse(config, geometry) if aero is None else aero
     c = config.values
@@ -246,10 +246,10 @@ def stored_gains(results: str | Path, geometry: str, state: str) -> dict[str, Ga
 
 
 def ziegler_nichols(config: Config, case: Case) -> dict[str, Gains]:
-    """The case's Ziegler-Nichols gains from the relay experiments (`msda.flight.tuning`),
+    """The case's Ziegler-Nichols gains from the relay experiments (`msda.tuning.relay`),
     the first stage of rule ``tune``, without its refinement: every loop that has an
     effector in the state (zero gains where the relay found no ultimate point)."""
-    from msda.flight.tuning import RelaySettings, tune_case
+    from msda.tuning.relay import RelaySettings, tune_case
 
     tuned = tune_case(case, RelaySettings.from_config(config.values["tuning"]))
     return {name: t.gains for name, t in tuned.items() if t.effector is not None}

@@ -32,7 +32,7 @@ from msda.aircraft.bodies import K_FUS_RANGE, k_fus_position
 from msda.aircraft.geometry import AircraftGeometry, build
 from msda.aircraft.mass import MassProperties, mass_properties
 from msda.aircraft.propeller import BLADE_ANGLE_RANGE, blade_angle_for_power
-from msda.aircraft.stall import flat_plate_normal_force
+from msda.aircraft.stall_blend import flat_plate_normal_force
 from msda.flight.loops import LOOP_NAMES, authorities
 from msda.units import FT_TO_IN
 
@@ -191,7 +191,7 @@ def _turn_lift_ratio(p: Point) -> float:
 
 def _stall_model_ratio(p: Point) -> float:
     """Peak of the flat-plate lift past stall, CD_max/2, over the smaller section c_l,max:
-    the stall blend (`msda.aircraft.stall.stall_curves`) needs it below 1."""
+    the stall blend (`msda.aircraft.stall_blend.stall_curves`) needs it below 1."""
     cd_max = flat_plate_normal_force(p.geometry.wing.aspect_ratio)
     return 0.5 * cd_max / min(p.cfg("aero.section_clmax").values())
 

@@ -61,20 +61,22 @@ RULES: dict[str, Reads] = {
     "aero": _r(["design_variables", "aircraft", "aero", "lattice", "scenario"]),
     "aero_table": _r(rules=["aero"]),
     "drag_polar_figure": _r(["aircraft.published.clean_cd0"], ["aero"]),
-    "aircraft": _r(
+    "flight_model": _r(
         ["design_variables", "aircraft", "scenario", "flight", "anchoring", "published.table2"],
         ["aero"],
     ),
-    "derivatives": _r(rules=["aircraft"]),
-    "tune": _r(["states", "aircraft", "scenario", "flight", "tuning"], ["aircraft", "tune"]),
-    "fly": _r(["states", "scenario", "flight", "safety", "validity"], ["aero", "aircraft", "tune"]),
-    "linear_error": _r(["aircraft", "flight", "reachability"], ["aircraft"]),
+    "model_derivatives_table": _r(rules=["flight_model"]),
+    "tune": _r(["states", "aircraft", "scenario", "flight", "tuning"], ["flight_model", "tune"]),
+    "fly": _r(
+        ["states", "scenario", "flight", "safety", "validity"], ["aero", "flight_model", "tune"]
+    ),
+    "linear_error": _r(["aircraft", "flight", "reachability"], ["flight_model"]),
     "flying_qualities": _r(
-        ["design_variables", "aircraft", "scenario", "flight", "checks"], ["aero", "aircraft"]
+        ["design_variables", "aircraft", "scenario", "flight", "checks"], ["aero", "flight_model"]
     ),
     "flying_qualities_table": _r(rules=["flying_qualities"]),
     "reachability": _r(
-        ["states", "effectors", "aircraft", "reachability"], ["aircraft", "linear_error"]
+        ["states", "effectors", "aircraft", "reachability"], ["flight_model", "linear_error"]
     ),
     "markov": _r(["components", "states", "mission_durations_h", "rate_perturbation_factors"]),
     "performance": _r(rules=["fly"]),
@@ -247,7 +249,7 @@ class Model:
 def anchors_table2(main: Model, variant: Model) -> bool:
     """Whether ``variant`` differs from the main model by Table 2 anchoring alone (the
     anchoring on where the main model's is off, perhaps another Table 2): the difference
-    the attribution measures entry by entry (`msda.flight.attribution`)."""
+    the attribution measures entry by entry (`msda.comparison.attribution`)."""
     main_c, other = main.config, variant.config
     published = {k for k in {**main_c["published"], **other["published"]}
                  if _differs(main_c["published"], other["published"], k)}  # fmt: skip

@@ -289,7 +289,7 @@ TABLE_PAGE_SOURCES = {
 }
 
 
-# --- the flight stage's params and inputs (workflow/rules/flight.smk) ---------------------
+# --- the per-geometry and per-case rules' params and inputs (tune.smk, fly.smk, linear.smk) ---
 
 
 @computed("states")
@@ -337,7 +337,7 @@ def published_table5(wildcards):
     return {"state_probabilities_percent": published["state_probabilities_percent"]}
 
 
-# --- the variants' fan-in's params and inputs (workflow/rules/variants.smk) ---------------
+# --- the variants' fan-in's params and inputs (workflow/rules/comparison.smk) ---------------
 
 
 @computed("variants")

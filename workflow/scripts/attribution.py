@@ -1,6 +1,6 @@
 """Rule attribution: for the largest disagreements of every variant that anchors to the
 paper's Table 2, which entry causes each, measured: that entry alone anchored, the case
-built, tuned and flown in this job (msda.flight.attribution)."""
+built, tuned and flown in this job (msda.comparison.attribution)."""
 
 import tempfile
 import time
@@ -10,9 +10,9 @@ from msda.aircraft.anchoring import table2_per_rad
 from msda.aircraft.geometry import build
 from msda.aircraft.jsbsim_model import AeroTables
 from msda.aircraft.mass import groups_from_table
-from msda.flight import attribution as A
+from msda.comparison import attribution as A
 from msda.flight.gains import read_gains
-from msda.report.comparison import disagreements
+from msda.report.variant_comparison import disagreements
 from msda.tables import read_table, write_table
 from msda.timings import write_timings
 from msda.variants import MAIN_ROOT, anchors_table2, models

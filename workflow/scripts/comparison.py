@@ -1,8 +1,8 @@
 """Rule comparison: every model's cases and ranked sensitivities in one table
-(msda.report.comparison)."""
+(msda.report.variant_comparison)."""
 
 from msda import joblog
-from msda.report.comparison import comparison_table
+from msda.report.variant_comparison import comparison_table
 from msda.tables import read_table, write_table
 
 log = joblog.start(snakemake.log[0])

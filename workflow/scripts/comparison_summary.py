@@ -1,9 +1,9 @@
 """Rule comparison_summary: results/variants/summary.md, every variant beside the main model
-(msda.report.comparison), and the same as an HTML page for the report."""
+(msda.report.variant_comparison), and the same as an HTML page for the report."""
 
 from msda import joblog
-from msda.report.comparison import comparison_markdown
 from msda.report.pages import markdown_page
+from msda.report.variant_comparison import comparison_markdown
 from msda.tables import read_table, write_text
 
 log = joblog.start(snakemake.log[0])

@@ -1,5 +1,5 @@
 """Rule flying_qualities: one geometry's modes and their MIL-F-8785C levels at wings-level
-trim, its stall speed, minimum control speeds and climb rates (msda.flight.flying_qualities)."""
+trim, its stall speed, minimum control speeds and climb rates (msda.qualities.flying_qualities)."""
 
 import time
 
@@ -9,9 +9,9 @@ from msda import joblog
 from msda.aircraft.geometry import build
 from msda.aircraft.interface import control_limits_from_config
 from msda.aircraft.jsbsim_model import propulsion_from_config
-from msda.flight.flying_qualities import Checks, assess, cg_shift_ft
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import load_fdm
+from msda.qualities.flying_qualities import Checks, assess, cg_shift_ft
 from msda.tables import read_table, write_table
 
 log = joblog.start(snakemake.log[0])

@@ -1,14 +1,14 @@
 """Rule linear_error: the two models one geometry's linearization error is measured with
-(msda.flight.reachability): at a tenth of the steps, and secant slopes over a significant
+(msda.linear.reachability): at a tenth of the steps, and secant slopes over a significant
 change of each state and input."""
 
 from msda import joblog
 from msda.aircraft.interface import control_limits_from_config
-from msda.flight.linearize import linearize
 from msda.flight.loops import authorities
-from msda.flight.reachability import error_steps, linear_error_table
 from msda.flight.simulate import load_fdm
-from msda.flight.trim import read_trim
+from msda.flight.trim_result import read_trim
+from msda.linear.linearize import linearize
+from msda.linear.reachability import error_steps, linear_error_table
 from msda.tables import write_table
 
 log = joblog.start(snakemake.log[0])

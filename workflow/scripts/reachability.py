@@ -1,11 +1,11 @@
 """Rule reachability: every (geometry, state)'s distance to the nearest unreachable pair,
-judged against its linear model's own error (msda.flight.reachability)."""
+judged against its linear model's own error (msda.linear.reachability)."""
 
 from msda import joblog
 from msda.aircraft.interface import control_limits_from_config
-from msda.flight.linearize import model_from_table
 from msda.flight.loops import authorities
-from msda.flight.reachability import error_models_from_table, reachability_table
+from msda.linear.linearize import model_from_table
+from msda.linear.reachability import error_models_from_table, reachability_table
 from msda.tables import read_metadata, read_table, write_table
 
 log = joblog.start(snakemake.log[0])

@@ -1,14 +1,14 @@
 """Rule tune: Ziegler-Nichols gains of every loop of one (geometry, state), refined to a
 verified optimum where they miss their tolerance, and the refined loops' gain margins
-(msda.flight.tuned)."""
+(msda.tuning.tune)."""
 
 import time
 
 from msda import joblog
 from msda.flight.gains import read_gains
-from msda.flight.tuned import tune_gains
 from msda.tables import write_rows
 from msda.timings import write_timings
+from msda.tuning.tune import tune_gains
 
 log = joblog.start(snakemake.log[0])
 STARTED = time.perf_counter()  # after the imports: the benchmark counts those as start-up

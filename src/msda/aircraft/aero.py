@@ -67,7 +67,7 @@ from msda.aircraft.propeller_normal_force import (
     operating_point,
     upwash_gradient,
 )
-from msda.aircraft.stall import flat_plate_normal_force, stall_curves
+from msda.aircraft.stall_blend import flat_plate_normal_force, stall_curves
 from msda.aircraft.surfaces import Configuration
 from msda.aircraft.vlm import Lattice, StabilityDerivatives
 from msda.units import KT_TO_FPS

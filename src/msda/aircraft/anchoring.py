@@ -22,7 +22,7 @@ carries into each so that it passes through the anchored value and slope at the 
 angle of attack, which the anchored lift line moves (`start_alpha_deg`: where it carries the
 turn's lift; the aircraft rule anchors again at the anchored aircraft's trim):
 
-- the lift polar with its stall is rebuilt by the polar's own model (`msda.aircraft.stall`)
+- the lift polar with its stall is rebuilt by the polar's own model (`msda.aircraft.stall_blend`)
   with the anchored CL0 and CL_alpha and the stall at the same angle (CLmax offset and
   scaled with the lift), so the drag follows the anchored lift through the polar's CD(CL)
   (the same CD0, induced-drag factor and flat plate);
@@ -52,7 +52,7 @@ import numpy as np
 
 from msda.aircraft.jsbsim_model import LATERAL, AeroTables
 from msda.aircraft.sideslip import STABILITY_COLUMNS
-from msda.aircraft.stall import stall_curves
+from msda.aircraft.stall_blend import stall_curves
 
 #: Each Table 2 entry's reference product (the dimensional moment or force per unit of the
 #: coefficient, ``q`` aside): ``S``, ``S c``, ``S b``, ``S c^2``, ``S b^2``.
@@ -231,7 +231,7 @@ def anchored_tables(
 
     ``alpha_deg`` is the start's angle of attack, at which the tables pass through the
     anchored values: the anchored aircraft's trim, which only a trim of it gives
-    (`msda.flight.airframe.build_flight_model` trims, anchors again at the trim's alpha and
+    (`msda.flight.flight_model.build_flight_model` trims, anchors again at the trim's alpha and
     trims once more); without it, `start_alpha_deg`'s estimate from the lift line.
 
     The returned derivatives are the anchored ones, with every lateral derivative (those

@@ -20,7 +20,7 @@ of the dynamic pressure; so the lift gives no drag along the flight path, only t
   the lattice's fin side force exactly (``k`` from its slope in sideslip, ``tau`` from its
   rudder derivative, at every angle of attack). The shape is DATCOM's: Helmbold's slope
   (DATCOM §4.1.3.2) on the fin's effective aspect ratio with the T-tail's end plate
-  (DATCOM §5.3.1.1), blended into the flat plate past stall (`msda.aircraft.stall`) so that
+  (DATCOM §5.3.1.1), blended into the flat plate past stall (`msda.aircraft.stall_blend`) so that
   the peak has the value and the angle of DATCOM's low-aspect-ratio method (§4.1.3.4). The
   whole curve, stall and post-stall included, is scaled by the lattice's strength: the fin
   stalls at DATCOM's angle with the lattice's (and the paper's AVL's) lift.
@@ -49,7 +49,7 @@ import numpy as np
 
 from msda.aircraft.drag import KROO_VISCOUS_K
 from msda.aircraft.geometry import Body, Planform
-from msda.aircraft.stall import blend_for_peak, flat_plate_normal_force, sigmoid
+from msda.aircraft.stall_blend import blend_for_peak, flat_plate_normal_force, sigmoid
 
 # Stations over the fin's height for the sidewash average.
 _SIDEWASH_STATIONS = 200
@@ -114,7 +114,7 @@ class FinLiftCurve:
     """The shape of the fin's lift and post-stall drag against its local angle (rad).
 
     ``CL(theta) = (1 - s) a theta + s CN90 sin(theta) cos(theta)`` with the blend ``s`` of
-    `msda.aircraft.stall.sigmoid`, its centre and rate set so that the curve peaks at
+    `msda.aircraft.stall_blend.sigmoid`, its centre and rate set so that the curve peaks at
     ``clmax`` at ``alpha_clmax``; ``a`` is Helmbold's slope and ``CN90`` the flat plate's
     normal force, both on the effective aspect ratio.
     """

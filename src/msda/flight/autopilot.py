@@ -12,7 +12,7 @@ effector pushes the measured value down gets negative gains).
 The lead-lag filter is bypassed while ``ap/<loop>/ll-on`` is 0 (the paper's "all zero means
 unused"). The integrator freezes while the loop's effector is saturated (anti-windup through
 the pid's trigger), and ``ap/<loop>/relay-on`` replaces the loop's output with
-``ap/<loop>/relay-out``, which the relay tuning experiment (`msda.flight.tuning`) drives.
+``ap/<loop>/relay-out``, which the relay tuning experiment (`msda.tuning.relay`) drives.
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ from msda.flight.restart import apply_trim
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import Flight, FlightSettings, Simulator
 from msda.flight.states import FlightState, flight_state
-from msda.flight.trim import read_trim
+from msda.flight.trim_result import read_trim
 
 
 @dataclass(frozen=True)

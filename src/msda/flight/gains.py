@@ -1,31 +1,24 @@
-"""A loop's controller gains and the gains table of a (geometry, state).
+"""A loop's controller gains, and how a flight reads them from a gains table.
 
 `Gains` is what one loop's PID and lead-lag filter fly with; the gains table
 (``results/gains/<geometry>/<state>.parquet``) is one row per loop (`msda.flight.loops.LOOPS`
-order): the final gains, the Ziegler-Nichols ones, the relay's result and the refinement's
-account. `gains_table` writes its rows; `read_gains_rows` reads them back, checked, and
-`read_gains` and `gains_from_rows` the controllers for a flight.
+order), written by the tune job (`msda.tuning.gains_table`). `read_gains_rows` reads its rows
+back, checked, and `read_gains` and `gains_from_rows` the controllers for a flight.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from msda.flight.loops import LOOP_NAMES, NO_EFFECTOR
 
-if TYPE_CHECKING:
-    from msda.flight.margins import GainMargin
-    from msda.flight.optimize import Refinement
-    from msda.flight.tuning import TunedLoop
-
 #: The controller's parameters r = [kp, ki, kd, c1, c2, c3, c4], in the gains table's order.
 GAIN_NAMES = ("kp", "ki", "kd", "c1", "c2", "c3", "c4")
 #: The lead-lag filter's coefficients of ``(c1 s + c2) / (c3 s + c4)``.
 LEAD_LAG_NAMES = GAIN_NAMES[3:]
-#: A gains row's gain margin of the final gains (dB; `msda.flight.margins`).
+#: A gains row's gain margin of the final gains (dB; `msda.tuning.margins`).
 MARGIN_COLUMNS = ("gain_margin_up_db", "gain_margin_down_db")
 #: The unity filter a bypassed lead-lag holds (c3 = 0 would ring at the Nyquist frequency).
 UNITY_FILTER = {"c1": 0.0, "c2": 1.0, "c3": 1.0, "c4": 1.0}
@@ -56,7 +49,7 @@ class Gains:
         return {name: float(getattr(self, name)) for name in GAIN_NAMES}
 
     def as_array(self) -> np.ndarray:
-        """``[kp, ki, kd, c1, c2, c3, c4]``, the order `msda.flight.surrogate` flies."""
+        """``[kp, ki, kd, c1, c2, c3, c4]``, the order `msda.tuning.surrogate` flies."""
         return np.array([float(getattr(self, name)) for name in GAIN_NAMES])
 
     def scaled(self, factor: float) -> Gains:
@@ -104,76 +97,3 @@ def margin_columns(rows, loop: str) -> dict[str, float]:
     for a flight summary: ``<loop>_gain_margin_up_db`` and ``<loop>_gain_margin_down_db``."""
     row = next(r for r in rows if r["loop"] == loop)
     return {f"{loop}_{name}": float(row[name]) for name in MARGIN_COLUMNS}
-
-
-def _flight_columns(flight, suffix: str) -> dict:
-    """Whether, when (s) and why a flight departed, its columns named with ``suffix``."""
-    return {
-        f"departed{suffix}": flight.departed,
-        f"departure_time{suffix}_s": flight.departure_time_s,
-        f"departure_reason{suffix}": flight.departure_reason,
-    }
-
-
-def gains_table(
-    tuned: dict[str, TunedLoop],
-    refinement: Refinement,
-    tolerance_rms: dict[str, float],
-    margins: dict[str, GainMargin],
-) -> list[dict]:
-    """One row per loop for the gains table: the final and the Ziegler-Nichols gains, the
-    relay's result, what refinement did and found, and the gain margin (dB, NaN where not
-    measured: `msda.flight.margins`) of the final gains."""
-    from msda.flight.margins import GainMargin  # it imports this module
-
-    rows = []
-    for loop in LOOP_NAMES:
-        t, r = tuned[loop], refinement.loops[loop]
-        margin = margins.get(loop, GainMargin.undefined())
-        relay = t.relay
-        rows.append(
-            {
-                "loop": loop,
-                "effector": t.effector or NO_EFFECTOR,
-                **refinement.gains.get(loop, Gains()).as_dict(),
-                **{f"{name}_zn": value for name, value in t.gains.as_dict().items()},
-                "tuned": relay is not None and relay.oscillated,
-                "method": t.method,
-                "ultimate_gain": relay.ultimate_gain if relay else 0.0,
-                "ultimate_period_s": relay.ultimate_period_s if relay else 0.0,
-                "relay_sign": relay.sign if relay else 0.0,
-                "limit_cycle_amplitude": relay.amplitude if relay else 0.0,
-                "j_zn": refinement.j_zn,
-                "j_opt": refinement.j_opt,
-                **_flight_columns(refinement.zn_flight, "_zn"),
-                **_flight_columns(refinement.final_flight, ""),
-                "refined": r.refined,
-                "refinement": r.note,
-                "tolerance_rms": tolerance_rms[loop],
-                "rms_zn": r.rms_zn,
-                "rms_final": r.rms,
-                "loop_j_before": r.loop_j_before,
-                "loop_j_after": r.loop_j_after,
-                "j_surrogate": r.j_surrogate,
-                "evaluations": r.evaluations,
-                "surrogate_evaluations": r.surrogate_evaluations,
-                "starts": r.starts,
-                "abandoned_starts": r.abandoned_starts,
-                "unfinished_starts": r.unfinished_starts,
-                "candidate_flights": r.candidate_flights,
-                "first_start_flights": r.first_start_flights,
-                "first_start_j": r.first_start_j,
-                "result_start": r.result_start,
-                "widenings": r.widenings,
-                "converged": r.converged,
-                "stop_reason": r.stop_reason,
-                "poll_step": r.poll_step,
-                "j_spread": r.j_spread,
-                "gain_spread": r.gain_spread,
-                "near_optimal_starts": r.near_optimal_starts,
-                MARGIN_COLUMNS[0]: margin.up_db,
-                MARGIN_COLUMNS[1]: margin.down_db,
-                "margin_flights": margin.flights,
-            }
-        )
-    return rows

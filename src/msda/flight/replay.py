@@ -293,7 +293,7 @@ def replay_script(case: Case, gains: dict[str, Gains]) -> str:
     initialize = initialize_path(simulator.folder)
     if not initialize.is_file():
         raise FileNotFoundError(
-            f"{initialize}: the aircraft's initialize file is missing; rerun the aircraft rule "
+            f"{initialize}: the aircraft's initialize file is missing; rerun the flight_model rule "
             f"for {simulator.folder.name!r}"
         )
     recorder = _Recorder(simulator.fdm)

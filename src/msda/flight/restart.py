@@ -1,7 +1,7 @@
 """Putting a loaded aircraft into a state, and restarting it from a trim, repeatably.
 
 Three jobs share these steps: the trim solver (`msda.flight.trim`) evaluates candidate
-states, the linearization (`msda.flight.linearize`) perturbs a trim, and every flight
+states, the linearization (`msda.linear.linearize`) perturbs a trim, and every flight
 restarts from the trimmed start (`apply_trim`). The protocol, and why:
 
 1. The initial condition goes in through a JSBSim reset file (`set_initial_state`): the
@@ -40,7 +40,7 @@ from msda.aircraft.interface import Governor
 from msda.units import HP_TO_FTLB_S
 
 if TYPE_CHECKING:
-    from msda.flight.trim import Trim
+    from msda.flight.trim_result import Trim
 
 
 @dataclass(frozen=True)
@@ -214,7 +214,7 @@ def balance_propellers(
     (a propeller on its low-pitch stop or feathered, whose rpm the governor no longer holds:
     `settle_under_governor`). With ``hold_at_limit`` a propeller whose balance needs a blade
     angle outside ``pitch_range`` is held at the limit instead (the governor would leave it
-    there, its rpm drifting: `msda.flight.steady` settles it again after a solve)."""
+    there, its rpm drifting: `msda.qualities.steady` settles it again after a solve)."""
     lo, hi = pitch_range
     for i in prop.ENGINES:
         fdm[prop.engine_property(i, "constant-speed-mode")] = 0

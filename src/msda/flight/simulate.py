@@ -128,7 +128,7 @@ def load_fdm(folder: str | Path, dt_s: float):
     model = Path(folder) / f"{name}.xml"
     if not model.is_file():
         raise FileNotFoundError(
-            f"{model}: the aircraft file is missing; rerun the aircraft "
+            f"{model}: the aircraft file is missing; rerun the flight_model "
             f"rule for {name!r} (snakemake -f {folder})"
         )
     fdm = silent_fdm(root)

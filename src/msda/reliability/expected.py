@@ -112,7 +112,7 @@ def expected_table(performance, probabilities, baseline: str):
 #: The performance table's columns, in order (the angle and deflection ranges follow): the
 #: metrics, the verdict and why (`msda.flight.metrics`), whether the flight stayed inside
 #: the model's ranges of validity (`msda.flight.validity`), and the gain margin of its bank
-#: loop where refinement changed it (`msda.flight.margins`; NaN otherwise).
+#: loop where refinement changed it (`msda.tuning.margins`; NaN otherwise).
 PERFORMANCE_COLUMNS = (
     "geometry",
     "state",

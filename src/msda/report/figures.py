@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from msda.flight import milf8785c as mil
+from msda.qualities import milf8785c as mil
 from msda.report.plotting import place_labels, plt, thousands
 
 
@@ -304,7 +304,7 @@ def state_probability_figure(times_h, probabilities: dict, failure_sets: dict, m
 
 def dutch_roll_figure(flying_qualities, baseline: str, named: int = 3):
     """Dutch-roll damping ratio against natural frequency, every geometry a point, with
-    MIL-F-8785C's Class II, Category B level boundaries (`msda.flight.milf8785c`): the zeta and
+    MIL-F-8785C's Class II, Category B level boundaries (`msda.qualities.milf8785c`): the zeta and
     zeta omega_n minima of Levels 1 and 2 and the omega_n minimum. The ``named`` least and
     most damped geometries and the baseline are named."""
 
@@ -390,11 +390,11 @@ def comparison_figure(
     Parameters
     ----------
     comparison : pandas.DataFrame
-        `msda.report.comparison.comparison_table`.
+        `msda.report.variant_comparison.comparison_table`.
     thresholds : dict
         Per model: its ``safety`` thresholds and ``bank_deg`` setpoint.
     """
-    from msda.report.comparison import cases_of
+    from msda.report.variant_comparison import cases_of
 
     names = list(dict.fromkeys(comparison["model"]))
     all_cases = comparison[comparison["table"] == "case"]

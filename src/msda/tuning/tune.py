@@ -1,8 +1,8 @@
 """A case's gains as rule ``tune`` makes them (docs/method.md#gain-tuning): Ziegler-Nichols by
-relay experiments (`msda.flight.tuning`), refined to a verified optimum where they miss their
-tolerance (`msda.flight.optimize`, its global search on the case's linear surrogate,
-`msda.flight.surrogate`). The tune job and the attribution of a model difference to one
-Table 2 entry (`msda.flight.attribution`) both call `tune_gains`, so a case is tuned one way.
+relay experiments (`msda.tuning.relay`), refined to a verified optimum where they miss their
+tolerance (`msda.tuning.refinement`, its global search on the case's linear surrogate,
+`msda.tuning.surrogate`). The tune job and the attribution of a model difference to one
+Table 2 entry (`msda.comparison.attribution`) both call `tune_gains`, so a case is tuned one way.
 """
 
 from __future__ import annotations
@@ -13,16 +13,17 @@ from pathlib import Path
 
 from msda.aircraft.interface import control_limits_from_config
 from msda.flight.case import Case, open_case
-from msda.flight.gains import Gains, gains_from_rows, gains_table
-from msda.flight.linearize import read_linear_model
+from msda.flight.gains import Gains, gains_from_rows
 from msda.flight.loops import authorities
-from msda.flight.margins import GainMargin, MarginSettings, loop_margins
-from msda.flight.optimize import Refinement, RefineSettings, refine_case
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import FlightSettings
-from msda.flight.surrogate import Surrogate, case_surrogate
-from msda.flight.trim import read_trim
-from msda.flight.tuning import RelaySettings, TunedLoop, tune_case
+from msda.flight.trim_result import read_trim
+from msda.linear.linearize import read_linear_model
+from msda.tuning.gains_table import gains_table
+from msda.tuning.margins import GainMargin, MarginSettings, loop_margins
+from msda.tuning.refinement import Refinement, RefineSettings, refine_case
+from msda.tuning.relay import RelaySettings, TunedLoop, tune_case
+from msda.tuning.surrogate import Surrogate, case_surrogate
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,7 @@ class TunedCase:
         Each loop's Ziegler-Nichols result.
     refinement : Refinement
     margins : dict
-        The gain margin of each refined loop's final gains (`msda.flight.margins`).
+        The gain margin of each refined loop's final gains (`msda.tuning.margins`).
     rows : list of dict
         The gains table (`msda.flight.gains.gains_table`), as the tune rule writes it.
     gains : dict

@@ -5,12 +5,12 @@ The stall speed of 1-g flight is the lowest speed at which the aircraft, trimmed
 carry its weight: V_S = sqrt(2 W / (rho S C_L,max)) with C_L,max the largest lift
 coefficient of the pitch-trimmed aircraft (the elevator holding the angle of attack), the
 lift being that of the aerodynamic and propulsive forces normal to the flight path
-(`msda.flight.steady`). Here it is found on the JSBSim model itself: for each angle of attack,
+(`msda.qualities.steady`). Here it is found on the JSBSim model itself: for each angle of attack,
 wings level, no sideslip, no rotation, the elevator trim that zeroes the pitch acceleration;
 C_L,max is the maximum of the resulting lift coefficient over angle of attack (a 1 deg scan
 from `SCAN_DEG`, refined by a bounded Brent search), and its angle is the stall angle. At idle
 the propellers sit on their low-pitch stop, windmilling at zero power (the electric engine's
-idle is zero shaft power), which is what the model does there (`msda.flight.steady`). The
+idle is zero shaft power), which is what the model does there (`msda.qualities.steady`). The
 propellers' inflow changes with speed, so the lift curve is taken at the stall speed itself:
 the search repeats at the speed it found until that moves by less than `SPEED_TOLERANCE_KT`.
 
@@ -28,7 +28,7 @@ import numpy as np
 from msda.aircraft import properties as prop
 from msda.aircraft.atmosphere import isa, tas_from_cas_fps
 from msda.aircraft.interface import Governor
-from msda.flight.steady import Engines, SteadyFlight, SteadySettings
+from msda.qualities.steady import Engines, SteadyFlight, SteadySettings
 
 #: Angle-of-attack scan (deg): start, stop, step. The stall lies inside it for any geometry
 #: of the study (the lattice's critical-section stall is near 10.7 deg).

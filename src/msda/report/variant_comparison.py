@@ -306,7 +306,7 @@ def comparison_markdown(table, attribution, accounts: Mapping[str, dict], count:
     table : pandas.DataFrame
         `comparison_table`.
     attribution : pandas.DataFrame
-        `msda.flight.attribution.attribution_table`.
+        `msda.comparison.attribution.attribution_table`.
     accounts : mapping
         Per variant: its ``overlay`` leaves, the ``sections`` it changes, the rules it
         ``rerun``\\s and whether it ``anchors_table2`` (`msda.variants.anchors_table2`).

@@ -3,7 +3,7 @@ autopilot and actuator layer, hundreds of gain sets at once (docs/method.md#refi
 
 The refinement's global search runs here; JSBSim then polishes and decides. The airframe is
 the linear model the aircraft job writes about the trimmed climbing turn
-(`msda.flight.linearize`: ``x' = A (x - x0) + B (u - u0)``, inputs elevator, aileron, rudder
+(`msda.linear.linearize`: ``x' = A (x - x0) + B (u - u0)``, inputs elevator, aileron, rudder
 and the left engine's throttle taken off), with the steady climb's altitude rate as a
 constant forcing (the climb moves density and so calibrated airspeed), integrated as JSBSim
 integrates its own state (JSBSim 1.3's ``FGPropagate`` defaults: translational rates by
@@ -49,8 +49,8 @@ import numpy as np
 
 from msda.aircraft import properties as prop
 from msda.aircraft.atmosphere import tas_from_cas_fps
-from msda.flight.linearize import STATES, LinearModel, kinematics
 from msda.flight.loops import BANK, EFFECTOR_NAMES, LOOP_NAMES, loop
+from msda.linear.linearize import STATES, LinearModel, kinematics
 from msda.units import G_FT_S2, RAD_TO_DEG
 
 #: The airframe states kept: N, E and psi enter no force (flat earth), so they are dropped.
@@ -176,7 +176,7 @@ class Surrogate:
     Parameters
     ----------
     model : LinearModel
-        About the trimmed start (`msda.flight.linearize.model_from_table`).
+        About the trimmed start (`msda.linear.linearize.model_from_table`).
     trim_vc_kts : float
         Calibrated airspeed at the trim (the airspeed loop's measured value there).
     actuators : Actuators

@@ -12,7 +12,7 @@ from msda.aircraft import properties as prop
 from msda.flight.restart import body_state, set_initial_state, trim_state
 
 if TYPE_CHECKING:
-    from msda.flight.trim import Trim
+    from msda.flight.trim_result import Trim
 
 
 def aero_coefficients(fdm) -> dict[str, float]:

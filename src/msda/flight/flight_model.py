@@ -30,7 +30,8 @@ from msda.flight.loops import authorities
 from msda.flight.replay import write_initialize
 from msda.flight.scenario import Scenario
 from msda.flight.simulate import load_fdm
-from msda.flight.trim import Trim, climbing_turn, trim
+from msda.flight.trim import climbing_turn, trim
+from msda.flight.trim_result import Trim
 
 
 def write_flight_model(

@@ -7,14 +7,14 @@ on the operating engine, the rudder and the ailerons within their travel, the ba
 limit toward the operating engine (14 CFR 23.149 allows at most 5 deg; more bank helps, so the
 limit is the most favourable bank allowed), gear up (the model flies gear up), at the
 condition's CG (`VmcaCondition.cg_shift_ft`: the aerodynamic moments taken about a CG that far
-aft, `msda.flight.steady`). It is a static balance of the JSBSim model itself, solved on its
+aft, `msda.qualities.steady`). It is a static balance of the JSBSim model itself, solved on its
 own side-force, rolling and yawing accelerations:
 
 - the lift balance is not imposed: 14 CFR 23.149 allows any weight up to the maximum, and the
   published VMCA (flaps in the take-off position) lies below this flaps-up model's stall
   speed. The angle of attack is that of 1-g flight at the condition's weight (the load factor
   of the aerodynamic and propulsive lift is 1, pitch trimmed by the elevator), capped at the
-  stall angle (`msda.flight.stall`); below the stall speed the aircraft then flies at the
+  stall angle (`msda.qualities.stall_speed`); below the stall speed the aircraft then flies at the
   stall angle with less lift than weight, pitch still trimmed;
 - the flight path is level (the pitch attitude is that of zero climb angle: the attitude
   enters only through the weight's side component W sin(phi) cos(theta));
@@ -47,8 +47,8 @@ import math
 from dataclasses import dataclass
 
 from msda.aircraft.interface import ControlLimits, Governor
-from msda.flight.stall import Stall
-from msda.flight.steady import Engines, SteadyFlight, SteadyPoint, SteadySettings
+from msda.qualities.stall_speed import Stall
+from msda.qualities.steady import Engines, SteadyFlight, SteadyPoint, SteadySettings
 
 #: The equations of the lateral balance, of the pitch balance, and of 1-g lift.
 LATERAL = ("vdot", "pdot", "rdot")
@@ -58,7 +58,7 @@ LIFT = ("load_factor",)
 SPEED_TOLERANCE_KT = 1e-2
 #: The bisection's balances are quick ones until the bracket is this fraction of a step.
 QUICK_BRACKET_STEPS = 0.125
-#: Least-squares tolerance of the balances at one speed (`msda.flight.steady`).
+#: Least-squares tolerance of the balances at one speed (`msda.qualities.steady`).
 QUICK_TOLERANCE = 1e-12
 
 
@@ -137,7 +137,7 @@ def vmca(
     limits : ControlLimits
         The surfaces' travel.
     stall : Stall
-        The aircraft's stall (`msda.flight.stall`): its angle caps the 1-g angle of attack,
+        The aircraft's stall (`msda.qualities.stall_speed`): its angle caps the 1-g angle of attack,
         its speed scales the search.
     """
     live_right = failed_engine == "left"
@@ -276,7 +276,7 @@ class _Balance:
         """At the 1-g angle of attack, or at the cap where 1-g flight needs more (the 1-g
         solve then ends on the cap, not converged); which is tried first follows
         ``first_capped``, the other only where the first does not hold. ``quick``: the
-        propellers settled at the guess only (`msda.flight.steady.SteadyFlight.solve`)."""
+        propellers settled at the guess only (`msda.qualities.steady.SteadyFlight.solve`)."""
         f = self.flight
         at_cap = {k: v for k, v in guess.items() if k != "alpha"}
         quick = {

@@ -3,7 +3,7 @@ leaves them, and any subset of the equilibrium imposed.
 
 The study's trim (`msda.flight.trim`) holds every propeller at the governed 2,000 rpm and
 imposes all six body accelerations. The checks against published King Air figures need
-more (`msda.flight.stall`, `msda.flight.vmca`, the climb rates): near the stall speed a
+more (`msda.qualities.stall_speed`, `msda.qualities.vmca`, the climb rates): near the stall speed a
 propeller at zero power, or a dead one, cannot be held at 2,000 rpm (that would need a blade
 angle below the 12 deg low-pitch stop: the trim raises there), the published one-engine climb
 has the dead propeller feathered, and the minimum control speed imposes the lateral balance

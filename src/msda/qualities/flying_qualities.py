@@ -1,18 +1,18 @@
 """One geometry's flying qualities and checks: the row of ``results/flying_qualities.parquet``
 (docs/method.md#flying-qualities).
 
-- Modes (`msda.flight.modes`) of the aircraft linearized (`msda.flight.linearize`) about a
+- Modes (`msda.linear.modes`) of the aircraft linearized (`msda.linear.linearize`) about a
   **wings-level** trim at the scenario's speed, altitude and throttle (a straight climb at full
   throttle, climb angle solved): MIL-F-8785C assesses the modes of straight flight, not of the
   study's 30 deg turn, where the phugoid and the spiral mix with bank. Their MIL-F-8785C levels,
-  Class II, Category B (`msda.flight.milf8785c`).
-- |Cn_beta / Cl_beta| of JSBSim's own aerodynamics at that trim (`msda.flight.probes`).
-- The 1-g stall (`msda.flight.stall`), the minimum control speed with either engine failed
-  (`msda.flight.vmca`; the critical engine's is ``vmca_kcas``) and the climb rates
-  (`msda.flight.steady`) at the conditions of config ``checks``.
+  Class II, Category B (`msda.qualities.milf8785c`).
+- |Cn_beta / Cl_beta| of JSBSim's own aerodynamics at that trim (`msda.qualities.probes`).
+- The 1-g stall (`msda.qualities.stall_speed`), the minimum control speed with either engine failed
+  (`msda.qualities.vmca`; the critical engine's is ``vmca_kcas``) and the climb rates
+  (`msda.qualities.steady`) at the conditions of config ``checks``.
 
 Level columns hold 1-3, 4 for worse than Level 3, and 0 where the mode was not found (a roll
-and spiral coupled into one oscillation have no separate levels; see `msda.flight.modes`).
+and spiral coupled into one oscillation have no separate levels; see `msda.linear.modes`).
 """
 
 from __future__ import annotations
@@ -23,16 +23,16 @@ from dataclasses import dataclass, replace
 
 from msda.aircraft.geometry import AircraftGeometry
 from msda.aircraft.interface import ControlLimits, Governor
-from msda.flight import milf8785c as mil
-from msda.flight import probes
-from msda.flight.linearize import linearize
-from msda.flight.modes import Mode, identify, normal_acceleration_sensitivity
 from msda.flight.restart import apply_trim
 from msda.flight.scenario import Scenario
-from msda.flight.stall import stall
-from msda.flight.steady import Engines, SteadyFlight
 from msda.flight.trim import straight_climb, trim
-from msda.flight.vmca import Vmca, VmcaCondition, VmcaSearch, vmca
+from msda.linear.linearize import linearize
+from msda.linear.modes import Mode, identify, normal_acceleration_sensitivity
+from msda.qualities import milf8785c as mil
+from msda.qualities import probes
+from msda.qualities.stall_speed import stall
+from msda.qualities.steady import Engines, SteadyFlight
+from msda.qualities.vmca import Vmca, VmcaCondition, VmcaSearch, vmca
 
 #: Where a mode is missing, its level is this.
 NOT_ASSESSED = 0

@@ -43,7 +43,7 @@ from msda.flight.restart import (
     settle_alphadot,
     trim_state,
 )
-from msda.flight.trim import Trim
+from msda.flight.trim_result import Trim
 
 STATES = ("U", "V", "W", "P", "Q", "R", "phi", "theta", "psi", "N", "E", "h")
 STATE_UNITS = (
@@ -171,7 +171,7 @@ def linearize(
     ``state_steps`` and ``input_steps`` are the differences' steps (`STATES` and `INPUTS`
     units; 0 leaves a column zero): `STATE_STEPS` and `INPUT_STEPS` give the derivatives; a
     tenth of them, the step study of their error; steps of the size of a significant change,
-    the secant slopes of the nonlinear model over it (`msda.flight.reachability`).
+    the secant slopes of the nonlinear model over it (`msda.linear.reachability`).
 
     Starts with `msda.flight.restart.apply_trim`; the FDM is left wherever the last evaluation
     put it: apply the trim again before flying it.

@@ -58,7 +58,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from msda.flight.linearize import INPUTS, LinearModel
+from msda.linear.linearize import INPUTS, LinearModel
 
 #: Verdicts, from the strongest.
 ROBUST = "robust"
@@ -257,7 +257,7 @@ def format_zeros(zeros: tuple[complex, ...]) -> str:
 
 
 def state_scales(scales: dict) -> np.ndarray:
-    """The 12 state scales (`msda.flight.linearize.STATES` order) from config
+    """The 12 state scales (`msda.linear.linearize.STATES` order) from config
     ``reachability.state_scales``."""
     v, r, a, p = (scales[k] for k in ("velocity_fps", "rate_rad_s", "angle_rad", "position_ft"))
     return np.array([v, v, v, r, r, r, a, a, a, p, p, p])
@@ -265,10 +265,10 @@ def state_scales(scales: dict) -> np.ndarray:
 
 def error_steps(settings: dict, input_scales: dict[str, float]) -> dict[str, tuple]:
     """The steps of the two models `linear_error_table` compares with the study's: a tenth
-    (``step_study_ratio``) of `msda.flight.linearize`'s steps, and the significant changes
+    (``step_study_ratio``) of `msda.linear.linearize`'s steps, and the significant changes
     (the state scales; ``secant_input_fraction`` of each input's authority). Position (N, E)
     enters no force and keeps its zero step."""
-    from msda.flight.linearize import INPUT_STEPS, STATE_STEPS
+    from msda.linear.linearize import INPUT_STEPS, STATE_STEPS
 
     ratio = settings["step_study_ratio"]
     scales = state_scales(settings["state_scales"])
@@ -286,7 +286,7 @@ def error_steps(settings: dict, input_scales: dict[str, float]) -> dict[str, tup
 
 
 def available_inputs(failed: frozenset[str], effectors: dict[str, list[str]]) -> list[str]:
-    """The inputs (`msda.flight.linearize.INPUTS`) a failure set leaves: the elevator always,
+    """The inputs (`msda.linear.linearize.INPUTS`) a failure set leaves: the elevator always,
     and every effector whose components (config ``effectors``) all work."""
     return ["elevator"] + [e for e, needs in effectors.items() if not set(needs) & set(failed)]
 
@@ -303,7 +303,7 @@ def reachability_table(
     Parameters
     ----------
     models : dict
-        Geometry id to its linear model (`msda.flight.linearize`), whether its trim
+        Geometry id to its linear model (`msda.linear.linearize`), whether its trim
         converged, and its error models by name (``step_study``, ``secant``: `error_steps`),
         in table order.
     states : dict
@@ -394,11 +394,11 @@ def _unjudged(note: str) -> dict:
 
 
 def linear_error_table(models: dict[str, LinearModel]):
-    """The error models of one geometry as one table: `msda.flight.linearize.linear_table`'s
+    """The error models of one geometry as one table: `msda.linear.linearize.linear_table`'s
     rows for each, with a ``model`` column naming it."""
     import pandas as pd
 
-    from msda.flight.linearize import linear_table
+    from msda.linear.linearize import linear_table
 
     return pd.concat(
         [linear_table(m).assign(model=name) for name, m in models.items()], ignore_index=True
@@ -407,7 +407,7 @@ def linear_error_table(models: dict[str, LinearModel]):
 
 def error_models_from_table(table) -> dict[str, LinearModel]:
     """The inverse of `linear_error_table`."""
-    from msda.flight.linearize import model_from_table
+    from msda.linear.linearize import model_from_table
 
     return {
         name: model_from_table(group.reset_index(drop=True))

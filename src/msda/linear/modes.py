@@ -1,7 +1,7 @@
 """The rigid-body modes of the linearized aircraft, identified by their eigenvectors.
 
 `identify` names the short period, phugoid, Dutch roll, roll and spiral modes of a 12-state
-model x = [U, V, W, P, Q, R, phi, theta, psi, N, E, h] (`msda.flight.linearize`) by their
+model x = [U, V, W, P, Q, R, phi, theta, psi, N, E, h] (`msda.linear.linearize`) by their
 participation factors, not by the order of their eigenvalues (which changes with geometry and
 trim). With A = X diag(lambda) X^-1, right eigenvectors x_i (columns of X) and left ones y_i
 (rows of X^-1), the participation of state k in mode i is
@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from msda.flight.linearize import INPUTS, STATES, LinearModel
+from msda.linear.linearize import INPUTS, STATES, LinearModel
 from msda.units import G_FT_S2
 
 #: The states each named mode is made of (its participation is its score).
@@ -57,7 +57,7 @@ SIGNATURE = {
     "spiral": ("phi",),
 }
 OSCILLATORY = ("short_period", "phugoid", "dutch_roll")
-#: The rigid body's states, the leading block of `msda.flight.linearize.STATES`.
+#: The rigid body's states, the leading block of `msda.linear.linearize.STATES`.
 RIGID_BODY = STATES[:8]
 #: Below this winning score a mode is flagged as coupled.
 COUPLED_SCORE = 0.5

@@ -1,4 +1,4 @@
-"""Rule aircraft: the JSBSim aircraft folder of one geometry (with its trimmed start as the
+"""Rule flight_model: the JSBSim aircraft folder of one geometry (with its trimmed start as the
 folder's initialize file), the trim, the linearization there, and the derivatives the
 aircraft is built from (anchored to the paper's Table 2 where config anchoring.table2 says
 so: docs/method.md#table-2-anchoring)."""
@@ -12,9 +12,9 @@ from msda.aircraft.anchoring import table2_per_rad
 from msda.aircraft.geometry import build
 from msda.aircraft.jsbsim_model import AeroTables
 from msda.aircraft.mass import groups_from_table
-from msda.flight.airframe import Anchor, build_flight_model
-from msda.flight.linearize import linear_table, linearize
-from msda.flight.trim import write_trim
+from msda.flight.flight_model import Anchor, build_flight_model
+from msda.flight.trim_result import write_trim
+from msda.linear.linearize import linear_table, linearize
 from msda.tables import read_table, write_table
 from msda.timings import write_timings
 

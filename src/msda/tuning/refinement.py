@@ -15,9 +15,9 @@ times the gain that commands the effector's whole authority at an error of
 logarithmic coordinates normalized to [0, 1] (`initial_box`). The gains files hold them as
 ``r`` with ``c2 = c4 = 1``.
 
-Two stages (`msda.flight.search`):
+Two stages (`msda.tuning.search`):
 
-1. **Global, on the surrogate** (`msda.flight.surrogate`: the linearized aircraft with the
+1. **Global, on the surrogate** (`msda.tuning.surrogate`: the linearized aircraft with the
    autopilot and actuator layer, hundreds of flights in one batched evaluation):
    ``surrogate.screen_points`` points drawn uniformly in the box (a generator seeded from
    the config's seed and the case's name) and the current gains and the warm start (the
@@ -29,7 +29,7 @@ Two stages (`msda.flight.search`):
    abandoned start). The ``polish.starts`` best distinct points flown, the current gains
    among them, are polished best first, each to a local optimum at the first poll step
    ``polish.step``, and one lower than every optimum before it on down to ``polish.step_min``
-   (`msda.flight.search.pattern_search`: polls along the gains and along turned
+   (`msda.tuning.search.pattern_search`: polls along the gains and along turned
    directions, the progress made first, each flight stopped once it cannot beat the
    incumbent, the step growing back up to ``polish.step`` while the descent outruns it).
    An optimum within ``bound_margin`` of an upper bound widens that bound by
@@ -67,10 +67,10 @@ from msda.flight.case import Case
 from msda.flight.gains import Gains
 from msda.flight.loops import BANK, TUNING_ORDER, loop
 from msda.flight.metrics import tracking_cost, window_rms
-from msda.flight.search import PatternResult, distinct, multistart, pattern_search
 from msda.flight.simulate import COLUMN_INDEX
-from msda.flight.surrogate import EngineCut
-from msda.flight.tuning import TunedLoop
+from msda.tuning.relay import TunedLoop
+from msda.tuning.search import PatternResult, distinct, multistart, pattern_search
+from msda.tuning.surrogate import EngineCut
 
 
 @dataclass(frozen=True)
@@ -583,10 +583,10 @@ def refine_case(
     ----------
     case : Case
         At the study's step: every flight of the refinement, and the one that decides.
-    surrogate : msda.flight.surrogate.Surrogate
+    surrogate : msda.tuning.surrogate.Surrogate
         The same case's surrogate (``settings.surrogate.dt_s``).
     tuned : dict
-        `msda.flight.tuning.tune_case`'s result.
+        `msda.tuning.relay.tune_case`'s result.
     authority : dict
         Effector authority (`msda.flight.loops.authorities`): rad, or throttle fraction.
     warm : dict, optional

@@ -2,7 +2,7 @@
 measurement (docs/method.md#the-comparison).
 
 For a case on which a variant that anchors to the paper's Table 2 disagrees with the main
-model, each entry is anchored alone (`msda.flight.airframe.Anchor` with that entry;
+model, each entry is anchored alone (`msda.flight.flight_model.Anchor` with that entry;
 everything else msda's own), and the case's aircraft is built, trimmed, tuned and flown as
 the study does (`measure`). What the entry explains is where it moves the case between the
 main model's result and the variant's (`fractions`).
@@ -25,15 +25,15 @@ from msda.aircraft.anchoring import REFERENCE, anchored_derivatives
 from msda.aircraft.geometry import AircraftGeometry
 from msda.aircraft.interface import aircraft_folder
 from msda.aircraft.jsbsim_model import AeroTables
-from msda.flight.airframe import Anchor, build_flight_model
+from msda.flight.flight_model import Anchor, build_flight_model
 from msda.flight.gains import Gains
-from msda.flight.linearize import linear_table, linearize
 from msda.flight.metrics import case_metrics
 from msda.flight.scenario import Scenario
-from msda.flight.trim import write_trim
-from msda.flight.tuned import tune_gains
+from msda.flight.trim_result import write_trim
 from msda.flight.validity import geometry_bounds, resolve
+from msda.linear.linearize import linear_table, linearize
 from msda.tables import write_table
+from msda.tuning.tune import tune_gains
 
 #: The attribution table's columns (results/variants/attribution.parquet): per variant, its
 #: disagreement's rank, case and Table 2 entry, whether and in what order it was measured,

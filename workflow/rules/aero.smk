@@ -1,4 +1,4 @@
-# Aircraft stage: per geometry, mass properties, vortex lattice, bodies and drag polar;
+# Per geometry, mass properties, vortex lattice, bodies and drag polar;
 # then the fan-in derivative table and the baseline polar figure.
 
 

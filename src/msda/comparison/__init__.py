@@ -1,0 +1,3 @@
+"""Model variants against the main model: which Table 2 entry makes a verdict differ (the
+attribution).
+"""
