@@ -1,5 +1,5 @@
 """The package's layout: its import graph, built from the source, has no cycle and points only
-down the documented layer order (docs/developing.md#layers), and no two modules share a name.
+down the documented layer order (docs/developing.md#the-packages-and-their-layers), and no two modules share a name.
 
 Every import counts, those under ``TYPE_CHECKING`` and inside functions included: a cycle
 hidden in a function is still a cycle a reader must hold.
@@ -156,6 +156,6 @@ def test_the_checks_find_what_they_look_for(tmp_path):
 def test_developing_lists_the_layers_in_this_order():
     """docs/developing.md's layer list is this test's, in the same order."""
     text = (ROOT / "docs" / "developing.md").read_text()
-    section = text.split("## Layers", 1)[1].split("\n## ", 1)[0]
+    section = text.split("## The packages and their layers", 1)[1].split("\n## ", 1)[0]
     listed = re.findall(r"^\d+\. \*\*(\w+)\*\*", section, re.M)
     assert listed == [name for name, _ in LAYERS]
