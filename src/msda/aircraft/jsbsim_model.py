@@ -473,84 +473,245 @@ def grid_table(table, column: str, keys: Sequence[str]) -> tuple[list[np.ndarray
     return axes, data
 
 
-def _aerodynamics(root, tables: AeroTables, propulsion: PropulsionParams):
-    derivatives, alpha_sweep, polar = tables.derivatives, tables.alpha_sweep, tables.polar
-    aero = _el(root, "aerodynamics")
-    aero.append(
-        ET.Comment(" derivatives per rad, stability axes, about the CG (msda.aircraft.aero) ")
-    )
-    for key in SCALARS:
-        _el(aero, "property", prop.derivative(key), value=_num(derivatives[key]))
+def _rate_function(aero, name: str, body_terms, length: str) -> None:
+    """``name = (sum of rate * trig(alpha)) * length / (2 max(V, 1))``: a nondimensional
+    stability-axis rate from ``body_terms``, each ``(rate property, "cos" | "sin" | None,
+    sign)``."""
+    f = _el(aero, "function", name=name)
+    q = _el(f, "quotient")
+    top = _el(q, "product")
+    s = _el(top, "sum") if len(body_terms) > 1 else top
+    for rate_name, trig, sign in body_terms:
+        if trig is None:
+            _el(s, "property", rate_name)
+            continue
+        p = _el(s, "product")
+        _el(p, "property", rate_name)
+        _el(_el(p, trig), "property", prop.ALPHA_RAD)
+        if sign < 0:
+            _el(p, "value", "-1")
+    _el(top, "property", length)
+    bottom = _el(q, "product")
+    _el(bottom, "value", "2")
+    mx = _el(bottom, "max")
+    _el(mx, "property", prop.TRUE_AIRSPEED_FPS)
+    _el(mx, "value", "1")
 
-    # nondimensional stability-axis rates and alpha-dot (evaluated before the axes)
-    def rate(name, body_terms, length):
-        """``name = (sum of rate * trig(alpha)) * length / (2 max(V, 1))``."""
-        f = _el(aero, "function", name=name)
-        q = _el(f, "quotient")
-        top = _el(q, "product")
-        s = _el(top, "sum") if len(body_terms) > 1 else top
-        for rate_name, trig, sign in body_terms:
-            if trig is None:
-                _el(s, "property", rate_name)
-                continue
-            p = _el(s, "product")
-            _el(p, "property", rate_name)
-            _el(_el(p, trig), "property", prop.ALPHA_RAD)
-            if sign < 0:
-                _el(p, "value", "-1")
-        _el(top, "property", length)
-        bottom = _el(q, "product")
-        _el(bottom, "value", "2")
-        mx = _el(bottom, "max")
-        _el(mx, "property", prop.TRUE_AIRSPEED_FPS)
-        _el(mx, "value", "1")
 
+def _rate_functions(aero) -> None:
+    """The nondimensional stability-axis rates and alpha-dot (functions outside the axes, so
+    JSBSim evaluates them before the axes that read them)."""
     # JSBSim's body rates relative to the air
     p_aero, q_aero, r_aero = (f"velocities/{r}-aero-rad_sec" for r in "pqr")
-    rate(prop.PS_HAT, [(p_aero, "cos", 1), (r_aero, "sin", 1)], prop.WING_SPAN_FT)
-    rate(prop.RS_HAT, [(r_aero, "cos", 1), (p_aero, "sin", -1)], prop.WING_SPAN_FT)
-    rate(prop.Q_HAT, [(q_aero, None, 1)], prop.WING_CHORD_FT)
-    rate(prop.ALPHADOT_HAT, [(prop.ALPHADOT_RAD_S, None, 1)], prop.WING_CHORD_FT)
-    _propeller_functions(aero, propulsion)
+    _rate_function(aero, prop.PS_HAT, [(p_aero, "cos", 1), (r_aero, "sin", 1)], prop.WING_SPAN_FT)
+    _rate_function(aero, prop.RS_HAT, [(r_aero, "cos", 1), (p_aero, "sin", -1)], prop.WING_SPAN_FT)
+    _rate_function(aero, prop.Q_HAT, [(q_aero, None, 1)], prop.WING_CHORD_FT)
+    _rate_function(aero, prop.ALPHADOT_HAT, [(prop.ALPHADOT_RAD_S, None, 1)], prop.WING_CHORD_FT)
 
-    lateral = lateral_tables(derivatives, alpha_sweep)
-    qs = (prop.QBAR_PSF, prop.WING_AREA_FT2)
 
-    def axis(name, terms):
-        ax = _el(aero, "axis", name=name, frame="STABILITY")
-        for fname, desc, ref_len, factor in terms:
-            f = _el(ax, "function", name=fname)
-            _el(f, "description", desc)
-            p = _el(f, "product")
-            for name in qs + ((ref_len,) if ref_len else ()):
-                _el(p, "property", name)
-            factor(p)
-        return ax
+@dataclass(frozen=True)
+class _Factors:
+    """The last factors of the axes' terms, each a writer of them into the term's
+    ``<product>`` (after ``qbar S`` and the reference length).
 
-    def deriv(key, var):
+    Attributes
+    ----------
+    tables : AeroTables
+    lateral : dict
+        `lateral_tables` of ``tables``.
+    """
+
+    tables: AeroTables
+    lateral: dict[str, tuple[np.ndarray, np.ndarray]]
+
+    def derivative(self, key: str, var: str):
+        """A scalar derivative times ``var`` (a rate or a surface)."""
+
         def add(p):
             _el(p, "property", prop.derivative(key))
             _el(p, "property", var)
 
         return add
 
-    def table(key, var):
+    def lateral_table(self, key: str, var: str):
+        """A lateral derivative's table in alpha times ``var``."""
+
         def add(p):
-            _table_1d(p, prop.ALPHA_DEG, *lateral[key])
+            _table_1d(p, prop.ALPHA_DEG, *self.lateral[key])
             _el(p, "property", var)
 
         return add
 
-    def polar_table(key):
+    def polar(self, key: str):
+        """The polar's ``CL`` or ``CD`` in alpha."""
+        polar = self.tables.polar
+
         def add(p):
             _table_1d(p, prop.ALPHA_DEG, _column(polar, "alpha_deg"), _column(polar, key))
 
         return add
 
-    def cm_static(p):
-        _table_1d(p, prop.ALPHA_DEG, *pitch_static_table(derivatives))
+    def pitch_static(self, p) -> None:
+        """``Cm0 + Cma alpha``, held past the stall blend (`pitch_static_table`)."""
+        _table_1d(p, prop.ALPHA_DEG, *pitch_static_table(self.tables.derivatives))
 
-    rudder = prop.surface_position("rudder")
+    def airframe(self, column: str):
+        """The airframe's (alpha, beta) table of ``column`` (STABILITY frame)."""
+
+        def add(p):
+            (alpha, beta), data = grid_table(
+                self.tables.alpha_beta, column, ("alpha_deg", "beta_deg")
+            )
+            _lookup_table(p, (prop.ALPHA_DEG, prop.BETA_DEG), (alpha, beta), data)
+
+        return add
+
+    def fin(self, column: str):
+        """The fin's (alpha, beta, rudder) table of ``column`` (STABILITY frame), the rudder
+        in rad."""
+
+        def add(p):
+            (alpha, beta, dr), data = grid_table(
+                self.tables.fin, column, ("alpha_deg", "beta_deg", "rudder_deg")
+            )
+            rudder = prop.surface_position("rudder")
+            _lookup_table(
+                p, (prop.ALPHA_DEG, prop.BETA_DEG, rudder), (alpha, beta, np.radians(dr)), data
+            )
+
+        return add
+
+
+def _axis(aero, name: str, terms) -> None:
+    """A STABILITY-frame ``<axis>``: each term ``(function name, description, reference
+    length or None, factor)`` is ``qbar S [length] factor``."""
+    ax = _el(aero, "axis", name=name, frame="STABILITY")
+    for fname, desc, ref_len, factor in terms:
+        f = _el(ax, "function", name=fname)
+        _el(f, "description", desc)
+        p = _el(f, "product")
+        for prop_name in (prop.QBAR_PSF, prop.WING_AREA_FT2) + ((ref_len,) if ref_len else ()):
+            _el(p, "property", prop_name)
+        factor(p)
+
+
+# the STABILITY_COLUMNS of the large-sideslip tables, one per axis
+_CD_S, _CY, _CL_S, _ROLL_S, _PITCH_S, _YAW_S = STABILITY_COLUMNS
+
+
+def _drag_axis(aero, f: _Factors) -> None:
+    force = prop.force_term
+    _axis(
+        aero,
+        "X",
+        [
+            (force("drag_alpha"), "Drag: polar CD(alpha)", None, f.polar("CD")),
+            (force("drag_beta"), "Drag: airframe(alpha, beta)", None, f.airframe(_CD_S)),
+            (force("drag_fin"), "Drag: fin(alpha, beta, dr)", None, f.fin(_CD_S)),
+        ],
+    )
+
+
+def _side_force_axis(aero, f: _Factors) -> None:
+    force = prop.force_term
+    ps, rs, da = prop.PS_HAT, prop.RS_HAT, prop.surface_position("aileron")
+    _axis(
+        aero,
+        "Y",
+        [
+            (force("side_beta"), "Side force: airframe(alpha, beta)", None, f.airframe(_CY)),
+            (force("side_fin"), "Side force: fin(alpha, beta, dr)", None, f.fin(_CY)),
+            (force("side_p"), "Side force: CYp(alpha) ps^", None, f.lateral_table("CYp", ps)),
+            (force("side_r"), "Side force: CYr(alpha) rs^", None, f.lateral_table("CYr", rs)),
+            (force("side_da"), "Side force: CYda da", None, f.derivative("CYda", da)),
+        ],
+    )
+
+
+def _lift_axis(aero, f: _Factors) -> None:
+    force = prop.force_term
+    q, adot, de = prop.Q_HAT, prop.ALPHADOT_HAT, prop.surface_position("elevator")
+    _axis(
+        aero,
+        "Z",
+        [
+            (force("lift_alpha"), "Lift: polar CL(alpha)", None, f.polar("CL")),
+            (force("lift_beta"), "Lift: airframe(alpha, beta)", None, f.airframe(_CL_S)),
+            (force("lift_fin"), "Lift: fin(alpha, beta, dr)", None, f.fin(_CL_S)),
+            (force("lift_q"), "Lift: CLq q^", None, f.derivative("CLq", q)),
+            (force("lift_alphadot"), "Lift: CLadot adot^", None, f.derivative("CLadot", adot)),
+            (force("lift_de"), "Lift: CLde de", None, f.derivative("CLde", de)),
+        ],
+    )
+
+
+def _roll_axis(aero, f: _Factors) -> None:
+    moment, b = prop.moment_term, prop.WING_SPAN_FT
+    ps, rs, da = prop.PS_HAT, prop.RS_HAT, prop.surface_position("aileron")
+    _axis(
+        aero,
+        "ROLL",
+        [
+            (moment("roll_beta"), "Roll: airframe(alpha, beta)", b, f.airframe(_ROLL_S)),
+            (moment("roll_fin"), "Roll: fin(alpha, beta, dr)", b, f.fin(_ROLL_S)),
+            (moment("roll_p"), "Roll: Clp(alpha) ps^", b, f.lateral_table("Clp", ps)),
+            (moment("roll_r"), "Roll: Clr(alpha) rs^", b, f.lateral_table("Clr", rs)),
+            (moment("roll_da"), "Roll: Clda da", b, f.derivative("Clda", da)),
+        ],
+    )
+
+
+def _pitch_axis(aero, f: _Factors) -> None:
+    moment, c = prop.moment_term, prop.WING_CHORD_FT
+    q, adot, de = prop.Q_HAT, prop.ALPHADOT_HAT, prop.surface_position("elevator")
+    _axis(
+        aero,
+        "PITCH",
+        [
+            (
+                moment("pitch_alpha"),
+                "Pitch: Cm0 + Cma alpha, held past stall",
+                c,
+                f.pitch_static,
+            ),
+            (moment("pitch_beta"), "Pitch: airframe(alpha, beta)", c, f.airframe(_PITCH_S)),
+            (moment("pitch_fin"), "Pitch: fin(alpha, beta, dr)", c, f.fin(_PITCH_S)),
+            (moment("pitch_q"), "Pitch: Cmq q^", c, f.derivative("Cmq", q)),
+            (moment("pitch_alphadot"), "Pitch: Cmadot adot^", c, f.derivative("Cmadot", adot)),
+            (moment("pitch_de"), "Pitch: Cmde de", c, f.derivative("Cmde", de)),
+        ],
+    )
+
+
+def _yaw_axis(aero, f: _Factors) -> None:
+    moment, b = prop.moment_term, prop.WING_SPAN_FT
+    ps, rs, da = prop.PS_HAT, prop.RS_HAT, prop.surface_position("aileron")
+    _axis(
+        aero,
+        "YAW",
+        [
+            (moment("yaw_beta"), "Yaw: airframe(alpha, beta)", b, f.airframe(_YAW_S)),
+            (moment("yaw_fin"), "Yaw: fin(alpha, beta, dr)", b, f.fin(_YAW_S)),
+            (moment("yaw_p"), "Yaw: Cnp(alpha) ps^", b, f.lateral_table("Cnp", ps)),
+            (moment("yaw_r"), "Yaw: Cnr(alpha) rs^", b, f.lateral_table("Cnr", rs)),
+            (moment("yaw_da"), "Yaw: Cnda da", b, f.derivative("Cnda", da)),
+        ],
+    )
+
+
+def _aerodynamics(root, tables: AeroTables, propulsion: PropulsionParams):
+    """The ``<aerodynamics>`` element: the derivatives as properties, the rates, the
+    propellers' functions, then the six axes (`msda.aircraft.aero` for the model)."""
+    derivatives = tables.derivatives
+    aero = _el(root, "aerodynamics")
+    aero.append(
+        ET.Comment(" derivatives per rad, stability axes, about the CG (msda.aircraft.aero) ")
+    )
+    for key in SCALARS:
+        _el(aero, "property", prop.derivative(key), value=_num(derivatives[key]))
+    _rate_functions(aero)
+    _propeller_functions(aero, propulsion)
+    factors = _Factors(tables, lateral_tables(derivatives, tables.alpha_sweep))
     aero.append(
         ET.Comment(
             " large-sideslip tables (msda.aircraft.sideslip): STABILITY-frame coefficients, drag "
@@ -558,95 +719,8 @@ def _aerodynamics(root, tables: AeroTables, propulsion: PropulsionParams):
             "resolved in body axes; alpha and beta in deg, the rudder in rad "
         )
     )
-
-    def airframe(column):
-        """The airframe's (alpha, beta) table of ``column`` (STABILITY frame)."""
-
-        def add(p):
-            (alpha, beta), data = grid_table(tables.alpha_beta, column, ("alpha_deg", "beta_deg"))
-            _lookup_table(p, (prop.ALPHA_DEG, prop.BETA_DEG), (alpha, beta), data)
-
-        return add
-
-    def fin(column):
-        """The fin's (alpha, beta, rudder) table of ``column`` (STABILITY frame)."""
-
-        def add(p):
-            (alpha, beta, dr), data = grid_table(
-                tables.fin, column, ("alpha_deg", "beta_deg", "rudder_deg")
-            )
-            _lookup_table(
-                p, (prop.ALPHA_DEG, prop.BETA_DEG, rudder), (alpha, beta, np.radians(dr)), data
-            )
-
-        return add
-
-    cd_s, cy, cl_s, roll_s, pitch_s, yaw_s = STABILITY_COLUMNS
-
-    b, c = prop.WING_SPAN_FT, prop.WING_CHORD_FT
-    ps, rs, q, adot = prop.PS_HAT, prop.RS_HAT, prop.Q_HAT, prop.ALPHADOT_HAT
-    de, da = prop.surface_position("elevator"), prop.surface_position("aileron")
-    force, moment = prop.force_term, prop.moment_term
-    axis(
-        "X",
-        [
-            (force("drag_alpha"), "Drag: polar CD(alpha)", None, polar_table("CD")),
-            (force("drag_beta"), "Drag: airframe(alpha, beta)", None, airframe(cd_s)),
-            (force("drag_fin"), "Drag: fin(alpha, beta, dr)", None, fin(cd_s)),
-        ],
-    )
-    axis(
-        "Y",
-        [
-            (force("side_beta"), "Side force: airframe(alpha, beta)", None, airframe(cy)),
-            (force("side_fin"), "Side force: fin(alpha, beta, dr)", None, fin(cy)),
-            (force("side_p"), "Side force: CYp(alpha) ps^", None, table("CYp", ps)),
-            (force("side_r"), "Side force: CYr(alpha) rs^", None, table("CYr", rs)),
-            (force("side_da"), "Side force: CYda da", None, deriv("CYda", da)),
-        ],
-    )
-    axis(
-        "Z",
-        [
-            (force("lift_alpha"), "Lift: polar CL(alpha)", None, polar_table("CL")),
-            (force("lift_beta"), "Lift: airframe(alpha, beta)", None, airframe(cl_s)),
-            (force("lift_fin"), "Lift: fin(alpha, beta, dr)", None, fin(cl_s)),
-            (force("lift_q"), "Lift: CLq q^", None, deriv("CLq", q)),
-            (force("lift_alphadot"), "Lift: CLadot adot^", None, deriv("CLadot", adot)),
-            (force("lift_de"), "Lift: CLde de", None, deriv("CLde", de)),
-        ],
-    )
-    axis(
-        "ROLL",
-        [
-            (moment("roll_beta"), "Roll: airframe(alpha, beta)", b, airframe(roll_s)),
-            (moment("roll_fin"), "Roll: fin(alpha, beta, dr)", b, fin(roll_s)),
-            (moment("roll_p"), "Roll: Clp(alpha) ps^", b, table("Clp", ps)),
-            (moment("roll_r"), "Roll: Clr(alpha) rs^", b, table("Clr", rs)),
-            (moment("roll_da"), "Roll: Clda da", b, deriv("Clda", da)),
-        ],
-    )
-    axis(
-        "PITCH",
-        [
-            (moment("pitch_alpha"), "Pitch: Cm0 + Cma alpha, held past stall", c, cm_static),
-            (moment("pitch_beta"), "Pitch: airframe(alpha, beta)", c, airframe(pitch_s)),
-            (moment("pitch_fin"), "Pitch: fin(alpha, beta, dr)", c, fin(pitch_s)),
-            (moment("pitch_q"), "Pitch: Cmq q^", c, deriv("Cmq", q)),
-            (moment("pitch_alphadot"), "Pitch: Cmadot adot^", c, deriv("Cmadot", adot)),
-            (moment("pitch_de"), "Pitch: Cmde de", c, deriv("Cmde", de)),
-        ],
-    )
-    axis(
-        "YAW",
-        [
-            (moment("yaw_beta"), "Yaw: airframe(alpha, beta)", b, airframe(yaw_s)),
-            (moment("yaw_fin"), "Yaw: fin(alpha, beta, dr)", b, fin(yaw_s)),
-            (moment("yaw_p"), "Yaw: Cnp(alpha) ps^", b, table("Cnp", ps)),
-            (moment("yaw_r"), "Yaw: Cnr(alpha) rs^", b, table("Cnr", rs)),
-            (moment("yaw_da"), "Yaw: Cnda da", b, deriv("Cnda", da)),
-        ],
-    )
+    for axis in (_drag_axis, _side_force_axis, _lift_axis, _roll_axis, _pitch_axis, _yaw_axis):
+        axis(aero, factors)
     return aero
 
 
@@ -840,11 +914,9 @@ def _propeller_xml(params: PropulsionParams) -> ET.ElementTree:
     return ET.ElementTree(root)
 
 
-def _actuators_xml(
-    propulsion: PropulsionParams, limits: ControlLimits, autopilot_writes_inputs: bool
-) -> ET.ElementTree:
-    root = ET.Element("system", name="msda-actuators")
-    root.append(ET.Comment(" the actuator layer: property contract in msda.aircraft.jsbsim_model "))
+def _actuator_properties(root, autopilot_writes_inputs: bool) -> None:
+    """The layer's inputs, declared at zero: the trims, the autopilot's commands (unless an
+    autopilot loaded before the layer creates them), the failures and the brake."""
     # an autopilot system loaded before this layer creates the autopilot inputs itself;
     # declaring them again here would only make JSBSim warn that they exist
     autopilot_inputs = (
@@ -864,94 +936,113 @@ def _actuators_xml(
     ):
         _el(root, "property", name, value="0")
 
+
+def _surface_channel(root, surface: str, limits_deg: tuple[float, float], rate_deg_s: float):
+    """One surface's channel: the autopilot's command clipped to what the trim leaves of the
+    travel ``limits_deg``, rate limited to ``rate_deg_s``, added to the trim and clipped to
+    the travel; a failable surface's position is held at zero once it fails."""
+    lo, hi = math.radians(limits_deg[0]), math.radians(limits_deg[1])
+
+    def stage(name):
+        return prop.surface_stage(surface, name)
+
+    ch = _el(root, "channel", name=surface.capitalize())
+    for bound, value in (("min", lo), ("max", hi)):
+        sm = _el(ch, "summer", name=stage(f"ap-{bound}-rad"))
+        _el(sm, "input", f"-{prop.surface_trim(surface)}")
+        _el(sm, "bias", _num(value))
+    g = _el(ch, "pure_gain", name=stage("ap-limited-rad"))
+    _el(g, "input", prop.surface_autopilot(surface))
+    _el(g, "gain", "1")
+    clip = _el(g, "clipto")
+    _el(clip, "min", stage("ap-min-rad"))
+    _el(clip, "max", stage("ap-max-rad"))
+    act = _el(ch, "actuator", name=stage("ap-actuator-rad"))
+    _el(act, "input", stage("ap-limited-rad"))
+    _el(act, "rate_limit", _num(math.radians(rate_deg_s)))
+    cmd = _el(ch, "summer", name=stage("cmd-rad"))
+    _el(cmd, "input", prop.surface_trim(surface))
+    _el(cmd, "input", stage("ap-actuator-rad"))
+    clip = _el(cmd, "clipto")
+    _el(clip, "min", _num(lo))
+    _el(clip, "max", _num(hi))
+    if surface in prop.FAILABLE_SURFACES:
+        sw = _el(ch, "switch", name=stage("pos-switch"))
+        _el(sw, "default", value=stage("cmd-rad"))
+        _el(sw, "test", f"{prop.surface_failed(surface)} == 1", value="0")
+        _el(sw, "output", prop.surface_position(surface))
+    else:
+        g = _el(ch, "pure_gain", name=stage("pos-gain"))
+        _el(g, "input", stage("cmd-rad"))
+        _el(g, "gain", "1")
+        _el(g, "output", prop.surface_position(surface))
+
+
+def _throttle_stages(ch, engine: int, side: str, sign: float, throttle_lag_s: float) -> None:
+    """One engine's throttle: its demand less its share of the differential (``sign`` +1
+    left, -1 right), a first-order lag from the lag base, then the brake and the failure."""
+
+    def stage(name):
+        return prop.throttle_stage(side, name)
+
+    f = _el(ch, "fcs_function", name=stage("demand-norm"))
+    fn = _el(f, "function")
+    diff = _el(fn, "difference")
+    _el(diff, "property", prop.throttle_command(engine))
+    mx = _el(diff, "max")
+    p = _el(mx, "product")
+    _el(p, "property", prop.THROTTLE_DIFFERENTIAL)
+    _el(p, "value", _num(sign))
+    _el(mx, "value", "0")
+    clip = _el(f, "clipto")
+    _el(clip, "min", "0")
+    _el(clip, "max", "1")
+    dev = _el(ch, "summer", name=stage("deviation-norm"))
+    _el(dev, "input", stage("demand-norm"))
+    _el(dev, "input", f"-{prop.throttle_lag_base(engine)}")
+    lag = _el(ch, "lag_filter", name=stage("lagged-deviation-norm"))
+    _el(lag, "input", stage("deviation-norm"))
+    _el(lag, "c1", _num(1.0 / throttle_lag_s))
+    lagged = _el(ch, "summer", name=stage("lagged-norm"))
+    _el(lagged, "input", prop.throttle_lag_base(engine))
+    _el(lagged, "input", stage("lagged-deviation-norm"))
+    clip = _el(lagged, "clipto")
+    _el(clip, "min", "0")
+    _el(clip, "max", "1")
+    # the propeller brake (negative power) comes first: it stops both propellers to
+    # exactly 0 rpm, so that every restart from trim spins up from the same state
+    sw = _el(ch, "switch", name=stage("pos-switch"))
+    _el(sw, "default", value=stage("lagged-norm"))
+    _el(sw, "test", f"{prop.PROPELLER_BRAKE} == 1", value="-1")
+    _el(
+        sw,
+        "test",
+        f"{prop.engine_failed(side)} == 1\n{prop.SIM_TIME_S} GE {prop.ENGINE_FAILURE_TIME_S}",
+        logic="AND",
+        value="0",
+    )
+    _el(sw, "output", prop.throttle_position(engine))
+
+
+def _actuators_xml(
+    propulsion: PropulsionParams, limits: ControlLimits, autopilot_writes_inputs: bool
+) -> ET.ElementTree:
+    """The actuator layer's system: its inputs, a channel per surface, the throttles and
+    the gear (held retracted)."""
+    root = ET.Element("system", name="msda-actuators")
+    root.append(ET.Comment(" the actuator layer: property contract in msda.aircraft.jsbsim_model "))
+    _actuator_properties(root, autopilot_writes_inputs)
     surface_limits = {
         "elevator": (limits.elevator_deg, limits.elevator_rate_deg_s),
         "aileron": (limits.aileron_deg, limits.aileron_rate_deg_s),
         "rudder": (limits.rudder_deg, limits.rudder_rate_deg_s),
     }
     for s in prop.SURFACES:
-        (lo, hi), rate = surface_limits[s]
-        lo, hi = math.radians(lo), math.radians(hi)
-
-        def stage(name, surface=s):
-            return prop.surface_stage(surface, name)
-
-        ch = _el(root, "channel", name=s.capitalize())
-        for bound, value in (("min", lo), ("max", hi)):
-            sm = _el(ch, "summer", name=stage(f"ap-{bound}-rad"))
-            _el(sm, "input", f"-{prop.surface_trim(s)}")
-            _el(sm, "bias", _num(value))
-        g = _el(ch, "pure_gain", name=stage("ap-limited-rad"))
-        _el(g, "input", prop.surface_autopilot(s))
-        _el(g, "gain", "1")
-        clip = _el(g, "clipto")
-        _el(clip, "min", stage("ap-min-rad"))
-        _el(clip, "max", stage("ap-max-rad"))
-        act = _el(ch, "actuator", name=stage("ap-actuator-rad"))
-        _el(act, "input", stage("ap-limited-rad"))
-        _el(act, "rate_limit", _num(math.radians(rate)))
-        cmd = _el(ch, "summer", name=stage("cmd-rad"))
-        _el(cmd, "input", prop.surface_trim(s))
-        _el(cmd, "input", stage("ap-actuator-rad"))
-        clip = _el(cmd, "clipto")
-        _el(clip, "min", _num(lo))
-        _el(clip, "max", _num(hi))
-        if s in prop.FAILABLE_SURFACES:
-            sw = _el(ch, "switch", name=stage("pos-switch"))
-            _el(sw, "default", value=stage("cmd-rad"))
-            _el(sw, "test", f"{prop.surface_failed(s)} == 1", value="0")
-            _el(sw, "output", prop.surface_position(s))
-        else:
-            g = _el(ch, "pure_gain", name=stage("pos-gain"))
-            _el(g, "input", stage("cmd-rad"))
-            _el(g, "gain", "1")
-            _el(g, "output", prop.surface_position(s))
-
+        _surface_channel(root, s, *surface_limits[s])
     ch = _el(root, "channel", name="Throttles")
     # positive differential thrust takes power off the left engine, negative off the right
     for i, side, sign in zip(prop.ENGINES, prop.ENGINE_SIDES, (1.0, -1.0), strict=True):
-
-        def stage(name, side=side):
-            return prop.throttle_stage(side, name)
-
-        f = _el(ch, "fcs_function", name=stage("demand-norm"))
-        fn = _el(f, "function")
-        diff = _el(fn, "difference")
-        _el(diff, "property", prop.throttle_command(i))
-        mx = _el(diff, "max")
-        p = _el(mx, "product")
-        _el(p, "property", prop.THROTTLE_DIFFERENTIAL)
-        _el(p, "value", _num(sign))
-        _el(mx, "value", "0")
-        clip = _el(f, "clipto")
-        _el(clip, "min", "0")
-        _el(clip, "max", "1")
-        dev = _el(ch, "summer", name=stage("deviation-norm"))
-        _el(dev, "input", stage("demand-norm"))
-        _el(dev, "input", f"-{prop.throttle_lag_base(i)}")
-        lag = _el(ch, "lag_filter", name=stage("lagged-deviation-norm"))
-        _el(lag, "input", stage("deviation-norm"))
-        _el(lag, "c1", _num(1.0 / propulsion.throttle_lag_s))
-        lagged = _el(ch, "summer", name=stage("lagged-norm"))
-        _el(lagged, "input", prop.throttle_lag_base(i))
-        _el(lagged, "input", stage("lagged-deviation-norm"))
-        clip = _el(lagged, "clipto")
-        _el(clip, "min", "0")
-        _el(clip, "max", "1")
-        # the propeller brake (negative power) comes first: it stops both propellers to
-        # exactly 0 rpm, so that every restart from trim spins up from the same state
-        sw = _el(ch, "switch", name=stage("pos-switch"))
-        _el(sw, "default", value=stage("lagged-norm"))
-        _el(sw, "test", f"{prop.PROPELLER_BRAKE} == 1", value="-1")
-        _el(
-            sw,
-            "test",
-            f"{prop.engine_failed(side)} == 1\n{prop.SIM_TIME_S} GE {prop.ENGINE_FAILURE_TIME_S}",
-            logic="AND",
-            value="0",
-        )
-        _el(sw, "output", prop.throttle_position(i))
-
+        _throttle_stages(ch, i, side, sign, propulsion.throttle_lag_s)
     ch = _el(root, "channel", name="Gear")
     sw = _el(ch, "switch", name=prop.GEAR_RETRACTED)
     _el(sw, "default", value="0")
