@@ -20,7 +20,7 @@ from msda.report.figures import (
 from msda.report.histories import case_history_figure, unwrapped_bank_deg, worst_cases_figure
 from msda.report.pages import markdown_page, table_page
 from msda.report.plotting import place_labels, plt, save
-from msda.report.summary import summary_markdown
+from msda.report.summary import SummaryTables, summary_markdown
 
 STATES = ("N", "S5")
 GEOMETRIES = ("baseline", "a_low", "a_high", "b_low", "b_high")
@@ -346,7 +346,7 @@ def test_the_summary_says_why_names_the_few_and_flags_what_lies_outside():
         ]
     )
     published = {"state_probabilities_percent": {"durations_h": [20000.0], "N": ["90"]}}
-    text = summary_markdown(
+    tables = SummaryTables(
         performance,
         _probabilities(),
         expected,
@@ -354,6 +354,9 @@ def test_the_summary_says_why_names_the_few_and_flags_what_lies_outside():
         reachability,
         flying_qualities,
         checks,
+    )
+    text = summary_markdown(
+        tables,
         published,
         "baseline",
         SAFETY,

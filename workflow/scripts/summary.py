@@ -3,19 +3,22 @@ same as an HTML page for the report."""
 
 from msda import joblog
 from msda.report.pages import markdown_page
-from msda.report.summary import summary_markdown
+from msda.report.summary import SummaryTables, summary_markdown
 from msda.tables import read_table, write_text
 
 log = joblog.start(snakemake.log[0])
 i = snakemake.input
+tables = SummaryTables(
+    performance=read_table(i.performance),
+    probabilities=read_table(i.probabilities),
+    expected=read_table(i.expected),
+    sensitivities=read_table(i.sensitivities),
+    reachability=read_table(i.reachability),
+    flying_qualities=read_table(i.flying_qualities),
+    checks=read_table(i.checks),
+)
 text = summary_markdown(
-    read_table(i.performance),
-    read_table(i.probabilities),
-    read_table(i.expected),
-    read_table(i.sensitivities),
-    read_table(i.reachability),
-    read_table(i.flying_qualities),
-    read_table(i.checks),
+    tables,
     snakemake.params.published,
     snakemake.params.baseline,
     snakemake.params.safety,

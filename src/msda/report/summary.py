@@ -10,6 +10,9 @@ verdict reached outside the aerodynamic model's ranges of validity is counted an
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import dataclass
+
+import pandas as pd
 
 from msda.flight.validity import ranges_left
 
@@ -71,14 +74,44 @@ def _unsafe_by_criterion(performance, min_ps_fpm: float, max_phi_dev_deg: float)
     return rows
 
 
+@dataclass(frozen=True)
+class SummaryTables:
+    """The study's tables the summary reads (`msda.tables.read_table` of each).
+
+    Attributes
+    ----------
+    performance : pandas.DataFrame
+        ``results/performance.parquet``: every case's metrics and verdict.
+    probabilities : pandas.DataFrame
+        ``results/markov/state_probabilities.parquet``.
+    expected : pandas.DataFrame
+        ``results/expected.parquet``: E_G and E_A per geometry and duration.
+    sensitivities : pandas.DataFrame
+        ``results/sensitivities.parquet``.
+    reachability : pandas.DataFrame
+        ``results/reachability.parquet``.
+    flying_qualities : pandas.DataFrame
+        ``results/flying_qualities.parquet``.
+    checks : pandas.DataFrame
+        ``results/checks.parquet``: the baseline against public King Air 200 figures.
+    """
+
+    performance: pd.DataFrame
+    probabilities: pd.DataFrame
+    expected: pd.DataFrame
+    sensitivities: pd.DataFrame
+    reachability: pd.DataFrame
+    flying_qualities: pd.DataFrame
+    checks: pd.DataFrame
+
+    @property
+    def nominal_probabilities(self) -> pd.DataFrame:
+        """The state probabilities at the nominal failure rates (no rate perturbed)."""
+        return self.probabilities[self.probabilities["perturbed"] == "none"]
+
+
 def summary_markdown(
-    performance,
-    probabilities,
-    expected,
-    sensitivities,
-    reachability,
-    flying_qualities,
-    checks,
+    tables: SummaryTables,
     published: dict,
     baseline: str,
     safety: dict,
@@ -87,13 +120,45 @@ def summary_markdown(
 ) -> str:
     """The summary's Markdown text (see the module docstring); every number from the tables.
 
-    ``safety`` is the config's thresholds, which the reasons are stated against;
-    ``margin_limit_db`` the gain margin asked of a refined bank loop (config
-    ``tuning.margin.limit_db``).
+    Parameters
+    ----------
+    tables : SummaryTables
+    published : dict
+        The paper's Table 5 as printed (``state_probabilities_percent``).
+    baseline : str
+        The baseline geometry's id.
+    safety : dict
+        The config's thresholds, which the reasons are stated against.
+    margin_limit_db : float
+        The gain margin asked of a refined bank loop (config ``tuning.margin.limit_db``).
+    top : int
+        How many sensitivities to list per metric and duration.
     """
+    performance = tables.performance
     out = ["# msda study summary", ""]
-
+    out += _safe_cases(performance)
+    out += _unsafe_reasons(performance, safety)
+    out += _validity(performance)
+    out += _margins(performance, margin_limit_db)
+    out += _state_probabilities(tables.nominal_probabilities, published)
+    out += _expected_values(tables, baseline)
+    out += _sensitivities(tables.sensitivities, top)
+    out += _reachability(tables.reachability)
+    out += _checks(tables.checks)
+    out += _flying_qualities(tables.flying_qualities, baseline)
     out += [
+        "Of the paper's outcomes only Table 5 is compared here: msda finds the rest itself "
+        "(docs/method.md#published-data-msda-uses), so the other sections have no published "
+        "column.",
+        "",
+    ]
+    return "\n".join(out)
+
+
+def _safe_cases(performance) -> list[str]:
+    """Per state: the cases, safe, unsafe, departed and outside the ranges, and the fewer of
+    the safe and the unsafe named."""
+    out = [
         "## Safe cases per state",
         "",
         f"A case is safe when Ps and the bank deviation over the metric window meet the "
@@ -120,24 +185,32 @@ def summary_markdown(
                 named if unsafe.any() else "-",
             ]
         )
-    out += _table(["state", "cases", "safe", "unsafe", "departed", "outside range", "named"], rows)
-    out += [
+    return out + _table(
+        ["state", "cases", "safe", "unsafe", "departed", "outside range", "named"], rows
+    )
+
+
+def _unsafe_reasons(performance, safety: dict) -> list[str]:
+    """Per state and failed criterion (`_unsafe_by_criterion`), or that every case is safe."""
+    out = [
         "## Why the unsafe cases are unsafe",
         "",
         "Each failed criterion, how many cases fail it and the range of the failing value "
         "(every case's reason is in the `reason` column of results/performance.parquet).",
         "",
     ]
-    out += (
-        _table(
-            ["state", "criterion failed", "cases", "range"],
-            _unsafe_by_criterion(performance, safety["min_ps_fpm"], safety["max_phi_dev_deg"]),
-        )
-        if (~performance["safe"]).any()
-        else ["Every case is safe.", ""]
+    if not (~performance["safe"]).any():
+        return out + ["Every case is safe.", ""]
+    return out + _table(
+        ["state", "criterion failed", "cases", "range"],
+        _unsafe_by_criterion(performance, safety["min_ps_fpm"], safety["max_phi_dev_deg"]),
     )
 
-    out += [
+
+def _validity(performance) -> list[str]:
+    """Per state: the cases and samples inside the ranges of validity, the largest angles
+    flown and the ranges left."""
+    out = [
         "## Inside the model's ranges of validity (docs/method.md#range-of-validity)",
         "",
         "A flight is inside when every recorded sample's angle of attack and sideslip lie in "
@@ -160,7 +233,7 @@ def summary_markdown(
                 _left_counts(cases["outside"]),
             ]
         )
-    out += _table(
+    return out + _table(
         [
             "state",
             "inside, whole flight",
@@ -175,12 +248,12 @@ def summary_markdown(
         rows,
     )
 
-    out += _margins(performance, margin_limit_db)
 
-    nominal = probabilities[probabilities["perturbed"] == "none"]
+def _state_probabilities(nominal, published: dict) -> list[str]:
+    """Per state and duration: the nominal probability beside Table 5's as printed."""
     printed = dict(published["state_probabilities_percent"])
     durations = printed.pop("durations_h")
-    out += ["## State probabilities, percent (ours / the paper's Table 5 as printed)", ""]
+    out = ["## State probabilities, percent (ours / the paper's Table 5 as printed)", ""]
     rows = []
     for state, p in nominal.groupby("state", sort=False):
         by_t = dict(zip(p["duration_h"], p["p"], strict=True))
@@ -191,12 +264,17 @@ def summary_markdown(
                 for t, v in zip(durations, printed.get(state, ["-"] * len(durations)), strict=True)
             ]
         )
-    out += _table(["state"] + [f"{t:,.0f} h" for t in durations], rows)
+    return out + _table(["state"] + [f"{t:,.0f} h" for t in durations], rows)
 
+
+def _expected_values(tables: SummaryTables, baseline: str) -> list[str]:
+    """The baseline's expected values per duration, with the probability of the states it
+    flew outside the ranges and the part of E_A that rests on them."""
+    expected, nominal = tables.expected, tables.nominal_probabilities
     base = expected[(expected["geometry"] == baseline) & (expected["perturbed"] == "none")]
-    cases = performance[performance["geometry"] == baseline].set_index("state")
+    cases = tables.performance[tables.performance["geometry"] == baseline].set_index("state")
     outside = [s for s in cases.index if not cases.loc[s, "valid"]]
-    out += [
+    out = [
         f"## Expected values of the {baseline} geometry",
         "",
         f"States flown outside the model's ranges: {', '.join(outside) or 'none'}; the last two "
@@ -218,7 +296,7 @@ def summary_markdown(
                 f"{ea_outside:.4g}",
             ]
         )
-    out += _table(
+    return out + _table(
         [
             "duration, h",
             "E_G(Ps), ft/min",
@@ -230,7 +308,10 @@ def summary_markdown(
         rows,
     )
 
-    out += [f"## Largest normalized sensitivities (top {top} per metric and duration)", ""]
+
+def _sensitivities(sensitivities, top: int) -> list[str]:
+    """The ``top`` largest normalized sensitivities per metric and duration."""
+    out = [f"## Largest normalized sensitivities (top {top} per metric and duration)", ""]
     rows = []
     for (metric, duration), group in sensitivities.groupby(["metric", "duration_h"], sort=False):
         ranked = group.reindex(
@@ -246,18 +327,7 @@ def summary_markdown(
                 ),
             ]
         )
-    out += _table(["metric", "duration, h", "variable and (dE/dx) x0/E0"], rows)
-
-    out += _reachability(reachability)
-    out += _checks(checks)
-    out += _flying_qualities(flying_qualities, baseline)
-    out += [
-        "Of the paper's outcomes only Table 5 is compared here: msda finds the rest itself "
-        "(docs/method.md#published-data-msda-uses), so the other sections have no published "
-        "column.",
-        "",
-    ]
-    return "\n".join(out)
+    return out + _table(["metric", "duration, h", "variable and (dE/dx) x0/E0"], rows)
 
 
 def _margins(performance, limit_db: float) -> list[str]:
