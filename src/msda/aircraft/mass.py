@@ -311,24 +311,15 @@ class MassProperties:
         return self.empty.total_lb
 
 
-def mass_properties(geometry: AircraftGeometry, aircraft: dict) -> MassProperties:
-    """Group weights, CG and inertias of one geometry at the configured loading.
-
-    Parameters
-    ----------
-    geometry : AircraftGeometry
-    aircraft : dict
-        The config's ``aircraft`` section; its ``mass`` subsection holds the sizing
-        inputs, item positions and the loading.
-    """
+def _group_weights_lb(geometry: AircraftGeometry, aircraft: dict) -> dict[str, float]:
+    """Each empty-weight group's weight (lb) from the sizing inputs, at the design cruise
+    dynamic pressure."""
     m = aircraft["mass"]
     wdg = aircraft["max_takeoff_weight_lb"]
     nz = m["ultimate_load_factor"]
     rho = isa(m["design_cruise_altitude_ft"]).density_slug_ft3
     q = 0.5 * rho * (m["design_cruise_speed_ktas"] * KT_TO_FPS) ** 2
     wing, htail, vtail, fus = geometry.wing, geometry.htail, geometry.vtail, geometry.fuselage
-    load = m["loading"]
-    fuel_lb = load["fuel_lb"]
     tail_arm = htail.mac_quarter_chord_ft[0] - wing.mac_quarter_chord_ft[0]
     n_engines = aircraft["engines"]["count"]
     fuel_gal = m["fuel_capacity_lb"] / m["fuel_density_lb_gal"]
@@ -337,7 +328,7 @@ def mass_properties(geometry: AircraftGeometry, aircraft: dict) -> MassPropertie
         fuel_gal, m["integral_fuel_fraction"] * fuel_gal, m["fuel_tanks"], n_engines
     )
     w_avionics = avionics_weight_lb(m["uninstalled_avionics_lb"])
-    weights = {
+    return {
         "wing": wing_weight_lb(wing, wdg, nz, q, m["fuel_capacity_lb"]),
         "htail": htail_weight_lb(htail, wdg, nz, q),
         "vtail": vtail_weight_lb(vtail, wdg, nz, q, ht_over_hv=1.0),
@@ -359,11 +350,15 @@ def mass_properties(geometry: AircraftGeometry, aircraft: dict) -> MassPropertie
         "avionics": w_avionics,
         "electrical": electrical_weight_lb(w_fuel_sys, w_avionics),
         "air_conditioning": air_conditioning_weight_lb(
-            wdg, load["people"], w_avionics, m["max_mach"]
+            wdg, m["loading"]["people"], w_avionics, m["max_mach"]
         ),
         "furnishings": furnishings_weight_lb(wdg),
     }
-    cabin = tuple(m["cabin_x_ft"])
+
+
+def _nacelle_pieces(geometry: AircraftGeometry, m: dict, weights_lb: dict) -> tuple[Pieces, Pieces]:
+    """The engines (a cylinder each) and the main gear (a point each), half of each group
+    in either nacelle."""
     nacelle_x = geometry.nacelles[0].nose_ft[0]
     engine_y = geometry.nacelles[1].nose_ft[1]
     nacelle_z = geometry.nacelles[0].nose_ft[2]
@@ -371,7 +366,7 @@ def mass_properties(geometry: AircraftGeometry, aircraft: dict) -> MassPropertie
     for sign in (-1.0, 1.0):
         engine_parts.append(
             cylinder(
-                0.5 * weights["engines"],
+                0.5 * weights_lb["engines"],
                 (nacelle_x + m["engine_cg_aft_of_propeller_ft"], sign * engine_y, nacelle_z),
                 m["engine_length_ft"],
                 m["engine_radius_ft"],
@@ -379,41 +374,74 @@ def mass_properties(geometry: AircraftGeometry, aircraft: dict) -> MassPropertie
         )
         gear_parts.append(
             point(
-                0.5 * weights["main_gear"],
+                0.5 * weights_lb["main_gear"],
                 (nacelle_x + m["main_gear_aft_of_propeller_ft"], sign * engine_y, nacelle_z),
             )
         )
-    tank = tuple(m["wing_tank_span_fraction"])
-    pieces = {
-        "wing": planform_strips(wing, weights["wing"], 40),
-        "htail": planform_strips(htail, weights["htail"], 16),
-        "vtail": planform_strips(vtail, weights["vtail"], 16),
-        "fuselage": body_shell(fus, weights["fuselage"], 60),
-        "main_gear": Pieces.concat(gear_parts),
-        "nose_gear": point(weights["nose_gear"], (m["nose_gear_x_ft"], 0.0, -1.5)),
-        "engines": Pieces.concat(engine_parts),
-        "fuel_system": planform_strips(wing, w_fuel_sys, 20, 0.35, tank),
+    return Pieces.concat(engine_parts), Pieces.concat(gear_parts)
+
+
+def _empty_pieces(geometry: AircraftGeometry, m: dict, weights_lb: dict) -> dict[str, Pieces]:
+    """Where each empty-weight group's weight lies: strips, shells, rods and points."""
+    wing, htail, vtail, fus = geometry.wing, geometry.htail, geometry.vtail, geometry.fuselage
+    cabin = tuple(m["cabin_x_ft"])
+    engines, main_gear = _nacelle_pieces(geometry, m, weights_lb)
+    return {
+        "wing": planform_strips(wing, weights_lb["wing"], 40),
+        "htail": planform_strips(htail, weights_lb["htail"], 16),
+        "vtail": planform_strips(vtail, weights_lb["vtail"], 16),
+        "fuselage": body_shell(fus, weights_lb["fuselage"], 60),
+        "main_gear": main_gear,
+        "nose_gear": point(weights_lb["nose_gear"], (m["nose_gear_x_ft"], 0.0, -1.5)),
+        "engines": engines,
+        "fuel_system": planform_strips(
+            wing, weights_lb["fuel_system"], 20, 0.35, tuple(m["wing_tank_span_fraction"])
+        ),
         # flight controls run from the cockpit to the tail surfaces
         "flight_controls": rod(
-            weights["flight_controls"],
+            weights_lb["flight_controls"],
             (cabin[0], 0, 0),
             (vtail.root_le_ft[0], 0, vtail.root_le_ft[2]),
             20,
         ),
-        "hydraulics": point(weights["hydraulics"], (wing.mac_quarter_chord_ft[0], 0.0, -1.0)),
-        "avionics": point(w_avionics, (m["avionics_x_ft"], 0.0, 0.0)),
-        "electrical": rod(weights["electrical"], (m["avionics_x_ft"], 0, 0), (cabin[1], 0, 0), 20),
-        "air_conditioning": rod(
-            weights["air_conditioning"], (cabin[0], 0, -1.0), (cabin[1], 0, -1.0), 10
+        "hydraulics": point(weights_lb["hydraulics"], (wing.mac_quarter_chord_ft[0], 0.0, -1.0)),
+        "avionics": point(weights_lb["avionics"], (m["avionics_x_ft"], 0.0, 0.0)),
+        "electrical": rod(
+            weights_lb["electrical"], (m["avionics_x_ft"], 0, 0), (cabin[1], 0, 0), 20
         ),
-        "furnishings": body_shell(fus, weights["furnishings"], 20, cabin),
+        "air_conditioning": rod(
+            weights_lb["air_conditioning"], (cabin[0], 0, -1.0), (cabin[1], 0, -1.0), 10
+        ),
+        "furnishings": body_shell(fus, weights_lb["furnishings"], 20, cabin),
     }
-    empty = Pieces.concat(list(pieces.values()))
-    loading_parts = {
+
+
+def _loading_pieces(geometry: AircraftGeometry, m: dict) -> dict[str, Pieces]:
+    """The configured loading: crew, payload along the cabin and fuel in the wing tanks."""
+    load, cabin = m["loading"], tuple(m["cabin_x_ft"])
+    return {
         "crew": point(load["crew_lb"], (load["crew_x_ft"], 0.0, 0.0)),
         "payload": rod(load["payload_lb"], (cabin[0] + 2.0, 0, 0), (cabin[1], 0, 0), 10),
-        "fuel": planform_strips(wing, fuel_lb, 20, 0.35, tank),
+        "fuel": planform_strips(
+            geometry.wing, load["fuel_lb"], 20, 0.35, tuple(m["wing_tank_span_fraction"])
+        ),
     }
+
+
+def mass_properties(geometry: AircraftGeometry, aircraft: dict) -> MassProperties:
+    """Group weights, CG and inertias of one geometry at the configured loading.
+
+    Parameters
+    ----------
+    geometry : AircraftGeometry
+    aircraft : dict
+        The config's ``aircraft`` section; its ``mass`` subsection holds the sizing
+        inputs, item positions and the loading.
+    """
+    m = aircraft["mass"]
+    pieces = _empty_pieces(geometry, m, _group_weights_lb(geometry, aircraft))
+    empty = Pieces.concat(list(pieces.values()))
+    loading_parts = _loading_pieces(geometry, m)
     loading = Pieces.concat(list(loading_parts.values()))
     whole = Pieces.concat([empty, loading])
     cg = whole.cg_ft
