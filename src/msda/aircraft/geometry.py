@@ -254,17 +254,8 @@ def _le_sweep_deg(quarter_sweep_deg, chord_fraction, root, tip, semi):
     )
 
 
-def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
-    """The aircraft at one design point.
-
-    Parameters
-    ----------
-    aircraft : dict
-        The config's ``aircraft`` section (fixed geometry).
-    design : dict
-        Design-variable values in config units (`msda.config.Study.design_point`).
-    """
-    w = aircraft["wing"]
+def _wing(w: dict, design: dict[str, float]) -> Planform:
+    """The wing at ``design``: area, span and sweep, with its aileron."""
     if w["airfoil_root"][:3] != w["airfoil_tip"][:3]:
         raise ValueError(
             f"aircraft.wing: root {w['airfoil_root']} and tip {w['airfoil_tip']} sections must "
@@ -279,7 +270,7 @@ def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
     aileron = ControlSurface(
         "aileron", *w["aileron_span_fraction"], design["aileron_chord"], sign_duplicate=-1.0
     )
-    wing = Planform(
+    return Planform(
         "wing",
         design["wing_span"],
         root,
@@ -294,11 +285,13 @@ def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
         controls=(aileron,),
     )
 
-    v = aircraft["vertical_tail"]
+
+def _vertical_tail(v: dict, design: dict[str, float]) -> Planform:
+    """The fin at ``design``: area and height, with its rudder."""
     v_area = v["planform_area_per_design_area"] * design["vtail_area"]
     v_root, v_tip = _trapezoid_chords(v_area, design["vtail_height"], v["taper_ratio"], False)
     rudder = ControlSurface("rudder", 0.0, 1.0, design["rudder_chord"])
-    vtail = Planform(
+    return Planform(
         "vtail",
         design["vtail_height"],
         v_root,
@@ -314,13 +307,15 @@ def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
         controls=(rudder,),
     )
 
-    h = aircraft["horizontal_tail"]
+
+def _horizontal_tail(h: dict, design: dict[str, float], vtail: Planform) -> Planform:
+    """The T-tail at ``design``: area and span, with its elevator, on top of ``vtail``."""
     h_root, h_tip = _trapezoid_chords(
         design["htail_area"], design["htail_span"], h["taper_ratio"], True
     )
     fin_tip = vtail.leading_edge_ft(1.0)
     elevator = ControlSurface("elevator", 0.0, 1.0, design["elevator_chord"])
-    htail = Planform(
+    return Planform(
         "htail",
         design["htail_span"],
         h_root,
@@ -335,8 +330,9 @@ def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
         controls=(elevator,),
     )
 
-    f = aircraft["fuselage"]
-    fuselage = Body(
+
+def _fuselage(f: dict) -> Body:
+    return Body(
         "fuselage",
         (0.0, 0.0, 0.0),
         f["length_ft"],
@@ -345,6 +341,12 @@ def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
         f["tail_length_ft"],
         f["tail_radius_ft"],
     )
+
+
+def _engines(
+    aircraft: dict, design: dict[str, float], wing: Planform
+) -> tuple[tuple[Body, ...], tuple[Propulsor, ...]]:
+    """The nacelles and propulsors, left then right, at ``design``'s spanwise station."""
     n = aircraft["nacelles"]
     e = aircraft["engines"]
     y = design["engine_y"]
@@ -372,7 +374,26 @@ def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
         )
         for side, sign in (("left", -1.0), ("right", 1.0))
     )
-    return AircraftGeometry(aircraft["name"], wing, htail, vtail, fuselage, nacelles, propulsors)
+    return nacelles, propulsors
+
+
+def build(aircraft: dict, design: dict[str, float]) -> AircraftGeometry:
+    """The aircraft at one design point.
+
+    Parameters
+    ----------
+    aircraft : dict
+        The config's ``aircraft`` section (fixed geometry).
+    design : dict
+        Design-variable values in config units (`msda.config.Study.design_point`).
+    """
+    wing = _wing(aircraft["wing"], design)
+    vtail = _vertical_tail(aircraft["vertical_tail"], design)
+    htail = _horizontal_tail(aircraft["horizontal_tail"], design, vtail)
+    nacelles, propulsors = _engines(aircraft, design, wing)
+    return AircraftGeometry(
+        aircraft["name"], wing, htail, vtail, _fuselage(aircraft["fuselage"]), nacelles, propulsors
+    )
 
 
 def lattice_configuration(
