@@ -373,40 +373,12 @@ def _unique_rows(*frames):
     return pd.concat(frames).drop_duplicates(subset="geometry")
 
 
-def comparison_figure(
-    comparison,
-    thresholds: dict,
-    baseline: str,
-    durations_h: dict,
-    top: int,
-):
-    """The models side by side (docs/method.md#the-comparison): each model's mean bank
-    against Ps per state (the paper's Fig. 10, `bank_versus_ps_figure`'s panels, every
-    panel of every model on the same axes), a block of rows per model; below, per expected
-    value at the longest duration drawn for it (``durations_h``, config
-    ``report.sensitivity_durations_h``), the ``top`` largest normalized sensitivities in any
-    model, each model's bar beside the others' with its rank.
-
-    Parameters
-    ----------
-    comparison : pandas.DataFrame
-        `msda.report.comparison.comparison_table`.
-    thresholds : dict
-        Per model: its ``safety`` thresholds and ``bank_deg`` setpoint.
-    """
+def _model_panels(fig, grid, comparison, names, states, thresholds, baseline, cols):
+    """Each model's block of bank-versus-Ps panels, one per state, all on the first panel's
+    axes; return each panel with its cases."""
     from msda.report.comparison import cases_of
 
-    names = list(dict.fromkeys(comparison["model"]))
-    all_cases = comparison[comparison["table"] == "case"]
-    states = list(dict.fromkeys(all_cases["state"]))
-    cols = 4
     state_rows = -(-len(states) // cols)
-    metrics = list(durations_h)
-    rows = state_rows * len(names) + 1
-    fig = plt.figure(figsize=(4.1 * cols, 3.0 * state_rows * len(names) + 0.45 * top * 1.6 + 2))
-    heights = [3.0] * (rows - 1) + [0.45 * top * 1.6]
-    grid = fig.add_gridspec(rows, cols, height_ratios=heights, hspace=0.45, wspace=0.08)
-    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.04, top=0.95)
     safeties = [thresholds[n]["safety"] for n in names]
     bands = [
         (
@@ -415,6 +387,7 @@ def comparison_figure(
         )
         for n, s in zip(names, safeties, strict=True)
     ]
+    all_cases = comparison[comparison["table"] == "case"]
     shown = all_cases.astype({"ps_fpm": float, "bank_mean_deg": float})  # every model's
     first = None
     panels = []
@@ -437,47 +410,88 @@ def comparison_figure(
             if j // cols == state_rows - 1:
                 ax.set_xlabel("Ps over the window, ft/min")
             panels.append((ax, in_state))
+    return panels
+
+
+def _sensitivity_bars(ax, sensitivities, metric: str, duration_h: float, names, top: int):
+    """The ``top`` largest normalized sensitivities of ``metric`` at ``duration_h`` in any
+    model, each model's bar beside the others' with its rank in its own model."""
+    rows_m = sensitivities[
+        (sensitivities["metric"] == metric) & (sensitivities["duration_h"] == duration_h)
+    ]
+    wide = rows_m.pivot(index="variable", columns="model", values="sensitivity_normalized")
+    ranks = rows_m.pivot(index="variable", columns="model", values="rank")
+    wide = wide.reindex(columns=names)
+    largest = wide.abs().max(axis=1).fillna(-1.0).sort_values(ascending=False, kind="mergesort")
+    chosen = list(largest.index[:top])[::-1]
+    y = np.arange(len(chosen))
+    height = 0.8 / len(names)
+    scale = float(np.nanmax(np.abs(wide.loc[chosen].to_numpy(float)))) if chosen else 1.0
+    scale = scale if np.isfinite(scale) and scale > 0 else 1.0
+    for k, name in enumerate(names):
+        values = wide.loc[chosen, name].to_numpy(float)
+        offset = (k - (len(names) - 1) / 2) * height
+        ax.barh(y + offset, np.nan_to_num(values), height=height * 0.9, color=f"C{k}", label=name)
+        for yi, variable, v in zip(y + offset, chosen, values, strict=True):
+            rank = ranks.loc[variable, name]
+            text = "n/a" if np.isnan(v) else f"#{rank:.0f} {_value_text(v)}"
+            x = 0.0 if np.isnan(v) else v
+            ax.annotate(
+                text, (x, yi), xytext=(3 if x >= 0 else -3, 0), textcoords="offset points",
+                ha="left" if x >= 0 else "right", va="center", fontsize=6,
+            )  # fmt: skip
+    ax.set_yticks(y)
+    ax.set_yticklabels(chosen, fontsize=7)
+    ax.set_xlim(-1.7 * scale, 1.7 * scale)
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.grid(axis="x", alpha=0.3)
+    ax.ticklabel_format(axis="x", style="sci", scilimits=(-3, 3))
+    ax.set_title(f"{metric} at {duration_h:,.0f} h: top {len(chosen)}", fontsize=9)
+    ax.set_xlabel("(dE/dx) x0/E0, #rank in its model")
+
+
+def comparison_figure(
+    comparison,
+    thresholds: dict,
+    baseline: str,
+    durations_h: dict,
+    top: int,
+):
+    """The models side by side (docs/method.md#the-comparison): each model's mean bank
+    against Ps per state (the paper's Fig. 10, `bank_versus_ps_figure`'s panels, every
+    panel of every model on the same axes), a block of rows per model; below, per expected
+    value at the longest duration drawn for it (``durations_h``, config
+    ``report.sensitivity_durations_h``), the ``top`` largest normalized sensitivities in any
+    model, each model's bar beside the others' with its rank.
+
+    Parameters
+    ----------
+    comparison : pandas.DataFrame
+        `msda.report.comparison.comparison_table`.
+    thresholds : dict
+        Per model: its ``safety`` thresholds and ``bank_deg`` setpoint.
+    """
+    names = list(dict.fromkeys(comparison["model"]))
+    all_cases = comparison[comparison["table"] == "case"]
+    states = list(dict.fromkeys(all_cases["state"]))
+    cols = 4
+    state_rows = -(-len(states) // cols)
+    metrics = list(durations_h)
+    rows = state_rows * len(names) + 1
+    fig = plt.figure(figsize=(4.1 * cols, 3.0 * state_rows * len(names) + 0.45 * top * 1.6 + 2))
+    heights = [3.0] * (rows - 1) + [0.45 * top * 1.6]
+    grid = fig.add_gridspec(rows, cols, height_ratios=heights, hspace=0.45, wspace=0.08)
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.04, top=0.95)
+    panels = _model_panels(fig, grid, comparison, names, states, thresholds, baseline, cols)
+    # named once every panel is drawn: the panels share their axes, whose limits (and so
+    # the room for a label) are known only then
     for ax, in_state in panels:
         _name_cases(ax, in_state)
     handles, labels = panels[0][0].get_legend_handles_labels()
     sensitivities = comparison[comparison["table"] == "sensitivity"]
     for m, metric in enumerate(metrics[:cols]):
         ax = fig.add_subplot(grid[rows - 1, m])
-        duration = max(durations_h[metric])
-        rows_m = sensitivities[
-            (sensitivities["metric"] == metric) & (sensitivities["duration_h"] == duration)
-        ]
-        wide = rows_m.pivot(index="variable", columns="model", values="sensitivity_normalized")
-        ranks = rows_m.pivot(index="variable", columns="model", values="rank")
-        wide = wide.reindex(columns=names)
-        largest = wide.abs().max(axis=1).fillna(-1.0).sort_values(ascending=False, kind="mergesort")
-        chosen = list(largest.index[:top])[::-1]
-        y = np.arange(len(chosen))
-        height = 0.8 / len(names)
-        scale = float(np.nanmax(np.abs(wide.loc[chosen].to_numpy(float)))) if chosen else 1.0
-        scale = scale if np.isfinite(scale) and scale > 0 else 1.0
-        for k, name in enumerate(names):
-            values = wide.loc[chosen, name].to_numpy(float)
-            offset = (k - (len(names) - 1) / 2) * height
-            ax.barh(
-                y + offset, np.nan_to_num(values), height=height * 0.9, color=f"C{k}", label=name
-            )
-            for yi, variable, v in zip(y + offset, chosen, values, strict=True):
-                rank = ranks.loc[variable, name]
-                text = "n/a" if np.isnan(v) else f"#{rank:.0f} {_value_text(v)}"
-                x = 0.0 if np.isnan(v) else v
-                ax.annotate(
-                    text, (x, yi), xytext=(3 if x >= 0 else -3, 0), textcoords="offset points",
-                    ha="left" if x >= 0 else "right", va="center", fontsize=6,
-                )  # fmt: skip
-        ax.set_yticks(y)
-        ax.set_yticklabels(chosen, fontsize=7)
-        ax.set_xlim(-1.7 * scale, 1.7 * scale)
-        ax.axvline(0.0, color="k", lw=0.8)
-        ax.grid(axis="x", alpha=0.3)
-        ax.ticklabel_format(axis="x", style="sci", scilimits=(-3, 3))
-        ax.set_title(f"{metric} at {duration:,.0f} h: top {len(chosen)}", fontsize=9)
-        ax.set_xlabel("(dE/dx) x0/E0, #rank in its model")
+        _sensitivity_bars(ax, sensitivities, metric, max(durations_h[metric]), names, top)
         if m == 0:
             bars = ax.get_legend_handles_labels()
     legend = fig.add_subplot(grid[rows - 1, cols - 1]) if len(metrics) < cols else None
