@@ -1,5 +1,6 @@
 """The package's layout: its import graph, built from the source, has no cycle and points only
-down the documented layer order (docs/developing.md#the-packages-and-their-layers), and no two modules share a name.
+down the documented layer order (docs/developing.md#the-packages-and-their-layers), and no
+two modules share a name.
 
 Every import counts, those under ``TYPE_CHECKING`` and inside functions included: a cycle
 hidden in a function is still a cycle a reader must hold.
