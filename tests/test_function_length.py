@@ -31,10 +31,6 @@ ALLOWED = {
         "hot loop: the surrogate's batched flight, every per-step array hoisted out of the "
         "time-step loop for speed; measured by benchmarks/tuning_speed.py (surrogate_s)"
     ),
-    "flight/replay.py:replay_script": (
-        "src/msda/flight/ is moving to its new packages on another branch of this issue; "
-        "split once the move has landed, so that the move stays a move"
-    ),
 }
 
 

@@ -289,54 +289,64 @@ def replay_script(case: Case, gains: dict[str, Gains]) -> str:
     RecordError
         If msda's restart no longer has the shape the script is written from.
     """
+    restart = _recorded_restart(case, gains)
+    clock = _ScriptClock.of(restart, case.simulator.dt_s, case.simulator.steps_per_record)
+    events = _restart_events(restart, clock) + [_scenario_event(restart, clock)]
+    return _script_xml(case, clock.moved(restart.initial), events, clock.start_s, clock.dt_s)
+
+
+def _recorded_restart(case: Case, gains: dict[str, Gains]) -> _Restart:
+    """What msda writes to the FDM to prepare ``case`` with ``gains``, checked against the
+    aircraft folder's initialize file."""
     simulator = case.simulator
     initialize = initialize_path(simulator.folder)
+    rerun = f"rerun the flight_model rule for {simulator.folder.name!r}"
     if not initialize.is_file():
-        raise FileNotFoundError(
-            f"{initialize}: the aircraft's initialize file is missing; rerun the flight_model rule "
-            f"for {simulator.folder.name!r}"
-        )
+        raise FileNotFoundError(f"{initialize}: the aircraft's initialize file is missing; {rerun}")
     recorder = _Recorder(simulator.fdm)
     case.prepare(gains, fdm=recorder)
     restart = _parse(recorder.ops)
     if initialize.read_text() != restart.initialize_xml:
         raise ValueError(
-            f"{initialize} is not the trimmed start case {case.key} flies from; rerun the "
-            f"aircraft rule for {simulator.folder.name!r}"
+            f"{initialize} is not the trimmed start case {case.key} flies from; {rerun}"
         )
+    return restart
 
-    dt = simulator.dt_s
-    per_record = simulator.steps_per_record
-    spun = sum(frames for _, frames in restart.spin_ups)
-    settle = MIN_SETTLE_FRAMES + (-(spun + MIN_SETTLE_FRAMES)) % per_record
-    restart_frames = spun + settle
-    start_s = -restart_frames * dt
 
-    def script_time(name: str, value: float, in_scenario: bool) -> float:
+@dataclass(frozen=True)
+class _ScriptClock:
+    """The script's clock: the restart's frames before msda's t = 0 (``start_s`` < 0, s),
+    the spin-ups' and the settling frames (a whole number of records in all)."""
+
+    dt_s: float
+    start_s: float
+    restart_frames: int
+    settle_frames: int
+
+    @classmethod
+    def of(cls, restart: _Restart, dt_s: float, steps_per_record: int) -> _ScriptClock:
+        spun = sum(frames for _, frames in restart.spin_ups)
+        settle = MIN_SETTLE_FRAMES + (-(spun + MIN_SETTLE_FRAMES)) % steps_per_record
+        return cls(dt_s, -(spun + settle) * dt_s, spun + settle, settle)
+
+    def script_time(self, name: str, value: float, in_scenario: bool) -> float:
         """The script's value of a write: the failure time moved to the script's clock."""
         if name != prop.ENGINE_FAILURE_TIME_S:
             return value
         if value <= 0.0:  # failed from the start: from the script's first frame on
-            return start_s
+            return self.start_s
         if not in_scenario:
             raise RecordError(f"{name} = {value} s set during the restart")
-        clock = _accumulated_times(start_s, dt, restart_frames + _failure_frame(value, dt))
+        frames = self.restart_frames + _failure_frame(value, self.dt_s)
+        clock = _accumulated_times(self.start_s, self.dt_s, frames)
         return 0.5 * (clock[-2] + clock[-1])
 
-    def moved(writes: dict[str, float], in_scenario: bool = False) -> dict[str, float]:
-        return {n: script_time(n, v, in_scenario) for n, v in writes.items()}
+    def moved(self, writes: dict[str, float], in_scenario: bool = False) -> dict[str, float]:
+        return {n: self.script_time(n, v, in_scenario) for n, v in writes.items()}
 
-    failure = restart.start.get(prop.ENGINE_FAILURE_TIME_S, 0.0)
-    notes = (
-        {
-            prop.ENGINE_FAILURE_TIME_S: f" msda's t = {failure:g} s, which its clock reaches in "
-            f"frame {_failure_frame(failure, dt)}: set between the script's clocks of that "
-            f"frame and the one before, so rounding cannot move the failure by a frame "
-        }
-        if failure > 0.0
-        else {}
-    )
 
+def _restart_events(restart: _Restart, clock: _ScriptClock) -> list[_Event]:
+    """The restart's events: the propeller brake, each spin-up and the balance."""
     stopped = tuple(f"{prop.engine_property(i, 'propeller-rpm')} eq 0" for i in prop.ENGINES)
     events = [
         _Event(
@@ -362,7 +372,7 @@ def replay_script(case: Case, gains: dict[str, Gains]) -> str:
                 )
                 + f" with the equations still frozen, {frames} frames as in msda "
                 "(msda.flight.restart.spin_up).",
-                moved(writes),
+                clock.moved(writes),
                 0 if k == 0 else restart.spin_ups[k - 1][1],
                 stopped if k == 0 else (),
             )
@@ -371,25 +381,37 @@ def replay_script(case: Case, gains: dict[str, Gains]) -> str:
         _Event(
             "restart: balance",
             f"Each blade angle absorbs its engine's power at the rpm reached "
-            f"(msda.flight.restart.balance_propellers); {settle} frames, equations still "
-            f"frozen, stand for msda's evaluations at dt = 0 (alpha-dot settles).",
-            moved(restart.balance),
+            f"(msda.flight.restart.balance_propellers); {clock.settle_frames} frames, equations "
+            f"still frozen, stand for msda's evaluations at dt = 0 (alpha-dot settles).",
+            clock.moved(restart.balance),
             restart.spin_ups[-1][1],
         )
     )
-    events.append(
-        _Event(
-            "scenario start (t = 0)",
-            "Propellers governed at the rpm reached (msda.flight.restart.hand_to_governor), "
-            "equations of motion free; the state's failure flags and loop routes, the engine "
-            "failure time, the setpoints and the gains "
-            "(msda.flight.simulate.Simulator.prepare).",
-            moved(restart.start, in_scenario=True),
-            settle,
-            notes=notes,
-        )
+    return events
+
+
+def _scenario_event(restart: _Restart, clock: _ScriptClock) -> _Event:
+    """The scenario's start at msda's t = 0, with a note on where the failure falls."""
+    failure = restart.start.get(prop.ENGINE_FAILURE_TIME_S, 0.0)
+    notes = (
+        {
+            prop.ENGINE_FAILURE_TIME_S: f" msda's t = {failure:g} s, which its clock reaches in "
+            f"frame {_failure_frame(failure, clock.dt_s)}: set between the script's clocks of "
+            f"that frame and the one before, so rounding cannot move the failure by a frame "
+        }
+        if failure > 0.0
+        else {}
     )
-    return _script_xml(case, moved(restart.initial), events, start_s, dt)
+    return _Event(
+        "scenario start (t = 0)",
+        "Propellers governed at the rpm reached (msda.flight.restart.hand_to_governor), "
+        "equations of motion free; the state's failure flags and loop routes, the engine "
+        "failure time, the setpoints and the gains "
+        "(msda.flight.simulate.Simulator.prepare).",
+        clock.moved(restart.start, in_scenario=True),
+        clock.settle_frames,
+        notes=notes,
+    )
 
 
 def _output_properties() -> list[str]:
