@@ -39,7 +39,7 @@ rule aero_table:
     benchmark:
         "{root}/benchmarks/aero_table.tsv"
     script:
-        "../scripts/aero_table.py"
+        "../scripts/geometry_table.py"
 
 
 rule drag_polar_figure:

@@ -51,4 +51,4 @@ rule model_derivatives_table:
     benchmark:
         "{root}/benchmarks/model_derivatives_table.tsv"
     script:
-        "../scripts/aero_table.py"
+        "../scripts/geometry_table.py"

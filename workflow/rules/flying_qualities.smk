@@ -35,4 +35,4 @@ rule flying_qualities_table:
     benchmark:
         "{root}/benchmarks/flying_qualities_table.tsv"
     script:
-        "../scripts/flying_qualities_table.py"
+        "../scripts/geometry_table.py"

@@ -1,4 +1,6 @@
-"""Rule aero_table: one row per geometry, in geometry-id order."""
+"""Rules aero_table, model_derivatives_table and flying_qualities_table: the per-geometry
+one-row tables of their inputs in one table, one row per geometry in the inputs' order
+(geometry-id order)."""
 
 import pandas as pd
 
