@@ -14,9 +14,9 @@ prints evaluations per second, evaluations per case, the share of time inside JS
 rest by cause, the share of searched loops that converged (target 95 %) and the sums per
 state (target: 480 s of job time), then where the searched loops' JSBSim flights went
 (the surrogate's optima, the first polished start, the later ones) and what the later
-starts bought (the first start's optimum against the result). Every figure the README's
-"Tuning speed" paragraph quotes is one of these lines, but those of its re-tune with one
-polished start, which says how it was made.
+starts bought (the first start's optimum against the result). Every figure of
+docs/measurements.md's "Tuning speed" section is one of these lines, but those of its
+re-tune with one polished start, which says how it was made.
 
     .venv/bin/python benchmarks/tuning_speed.py [--results results] [--cores 2]
 """

@@ -1,9 +1,9 @@
 """The linearized King Air against the nonlinear JSBSim flight it linearizes: small control
-steps flown from the trim move the state as x' = A x + B u predicts (within 4.5 %, the
-README's claim; measured worst 3.4 %, the elevator's pitch rate); the trim it is taken about
-holds in the nonlinear flight; its eigenvalues are the King Air's five modes, set against
-the textbook approximations built from the derivatives table; and the kinematic rows against
-their closed forms."""
+steps flown from the trim move the state as x' = A x + B u predicts (within 4.5 %, the claim
+of docs/measurements.md; measured worst 3.4 %, the elevator's pitch rate); the trim it is
+taken about holds in the nonlinear flight; its eigenvalues are the King Air's five modes,
+set against the textbook approximations built from the derivatives table; and the kinematic
+rows against their closed forms."""
 
 import math
 

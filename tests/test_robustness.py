@@ -151,7 +151,7 @@ def test_kill_nine_then_the_documented_recovery_finishes_the_same_study(small_st
     moments = random.Random(20121).sample(range(4, 40), 3)
     for seconds in sorted(moments):
         run_id = _kill_snakemake_at(work, seconds)
-        # the recovery the README documents: msda recover (ends the orphaned jobs by the
+        # the recovery docs/operations.md documents: msda recover (ends the orphaned jobs by the
         # run id they carry, and unlocks), then run again
         recover = subprocess.run(
             [sys.executable, "-m", "msda.cli", "recover", str(work)], capture_output=True, text=True

@@ -20,7 +20,7 @@ from msda.units import G_FT_S2
 NAME = AIRFRAME_NAME
 DT = AIRFRAME_DT_S
 #: The derivatives that must agree (the controls included): within 0.65 % of the derivatives
-#: table and 0.45 % of the tables at the trim's alpha, the README's claim
+#: table and 0.45 % of the tables at the trim's alpha, docs/method.md's claim
 #: (docs/method.md#jsbsim-model).
 REQUIRED = (
     "CLa",
@@ -100,7 +100,7 @@ def test_climbing_turn_trim_is_converged_and_steady(turn, airframe_root, scenari
     assert tr.airspeed_kcas == pytest.approx(scenario["airspeed_kcas"], abs=1e-6)
     assert tr.extra["jsbsim_gamma_deg"] == pytest.approx(tr.gamma_deg, abs=1e-9)
     assert tr.extra["jsbsim_theta_deg"] == pytest.approx(tr.theta_deg, abs=1e-9)
-    # the README's figure for the study's start (docs/method.md#flight-scenario), to its digits
+    # docs/method.md's figure for the study's start (#flight-scenario), to its digits
     assert tr.climb_rate_fpm == pytest.approx(2541.0, abs=0.5)
     # the turn rate a coordinated turn needs, near g tan(phi) / V
     g = G_FT_S2
@@ -172,7 +172,7 @@ def _lattice_at(baseline_model, alpha_deg):
 
 def test_flight_model_derivatives_equal_the_lattice(turn, fdm, baseline_model):
     """JSBSim's own aero forces and moments about the climbing-turn trim, differenced and
-    turned into stability axes, give the aero stage's derivatives, the README's claim: within
+    turned into stability axes, give the aero stage's derivatives, docs/method.md's claim: within
     0.65 % of the derivatives table (at the reference alpha, 0.22 deg from the trim's; measured
     worst Cl_beta -0.61 %, which follows alpha) and within 0.45 % of the tables at the trim's
     alpha (measured worst CY_beta +0.44 %: the (alpha, beta) table's first beta interval)."""
@@ -266,7 +266,7 @@ def test_windmilling_drag_lies_between_feathered_and_stopped(fdm, baseline_model
         < qbar * d["propeller_drag_area_stopped_ft2"]
     )
     assert tr.propeller_rpm[0] == pytest.approx(2000.0, abs=0.01)  # governed while windmilling
-    assert drag == pytest.approx(51.0, abs=0.5)  # the README's figure at 140 KCAS, 5,000 ft
+    assert drag == pytest.approx(51.0, abs=0.5)  # docs/method.md's figure at 140 KCAS, 5,000 ft
 
 
 def test_flight_path_helpers():

@@ -283,7 +283,7 @@ def test_aero_stage_writes_every_geometry(tmp_path):
 
 
 def test_one_case_flies_through_the_workflow(tmp_path):
-    """aero -> aircraft -> tune -> fly for one (geometry, state), and the README's rerun
+    """aero -> flight_model -> tune -> fly for one (geometry, state), and the README's rerun
     command re-flies exactly that case."""
     work = copy_workflow(tmp_path)
     target = "results/flights/baseline/S1.parquet"

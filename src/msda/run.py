@@ -14,7 +14,7 @@ temporary files that writers no longer running left beside their targets (named 
 writer's pid: `msda.tables.temporary_path`; a job ended mid-write leaves one) and the
 record; ``msda recover`` then unlocks the folder for the next run. `start` makes the same
 check, so a new run never starts beside the orphans of a dead one. Linux only
-(``/proc``); on a cluster the jobs are batch jobs of their own (see the README). Process
+(``/proc``); on a cluster the jobs are batch jobs of their own (docs/operations.md). Process
 groups are not used: snakemake started by ``make`` or a script shares its parent's group,
 which ending the group would end too.
 """

@@ -18,8 +18,8 @@ What each design variable moves, and what it holds fixed (docs/method.md#design-
     As for the wing: area at fixed span and taper, span at fixed area and taper.
 ``vtail_area``
     The fin's one-sided planform area is ``vertical_tail.planform_area_per_design_area``
-    times the design variable (the paper's 116.8 ft² is read as both sides, see the
-    README), at fixed height and taper; the fin root leading edge stays put.
+    times the design variable (the paper's 116.8 ft² is read as both sides, see
+    docs/calibration.md), at fixed height and taper; the fin root leading edge stays put.
 ``vtail_height``
     Fin height at fixed planform area and taper. The horizontal tail sits on the fin tip
     (T-tail), so it rises and moves aft with the fin's swept leading edge.

@@ -36,7 +36,7 @@ worst; a flight whose alpha, sideslip or body rate passes its departure limit (c
 What it leaves out makes the polish in JSBSim necessary: aerodynamics beyond the linear
 (large sideslip and alpha, the stall, large bank), the propellers' and governors' own
 dynamics, and the drift of the trim point over the climb. How well its J ranks JSBSim's is
-measured by ``benchmarks/tuning_convergence.py``, and the README states it.
+measured by ``benchmarks/tuning_convergence.py`` (docs/measurements.md).
 """
 
 from __future__ import annotations
