@@ -190,12 +190,13 @@ aero:
   # numbers of a 5.4 ft fuselage, 1e6 to 4e6, a smooth cylinder would give 0.3-0.7)
   crossflow_drag_coefficient: 1.2
 
-# Vortex-lattice panelling per surface, and which surfaces form one AVL COMPONENT (a
-# finite vortex core acts only between different components, as in AVL by default).
+# Vortex-lattice panelling per surface (chordwise and spanwise panels, and AVL's Sspace: 1.0
+# cosine spacing), and which surfaces form one AVL COMPONENT (a finite vortex core acts only
+# between different components, as in AVL by default).
 lattice:
-  wing: {nchord: 10, nspan: 36}
-  htail: {nchord: 6, nspan: 14}
-  vtail: {nchord: 6, nspan: 12}
+  wing: {nchord: 10, nspan: 36, sspace: 1.0}
+  htail: {nchord: 6, nspan: 14, sspace: 1.0}
+  vtail: {nchord: 6, nspan: 12, sspace: 1.0}
   components: [[wing], [htail], [vtail]]
 
 # Which design variables get their low and high geometries; null = all of them (the study's
@@ -219,14 +220,13 @@ design_variables:
   wing_sweep:     {low: 0.0,    baseline: 4.0,    high: 15.0,   unit: deg, description: wing sweep}
 
 # ---------------------------------------------------------------------------------------
-# Reliability (docs/method.md#markov-model). Rates per flight hour; repair rates default to
-# none (0).
-# The engine rate is doubled (1.6e-5) because losing either engine is folded into the one
-# engine modelled.
+# Reliability (docs/method.md#markov-model). Rates per flight hour; a repair rate of 0 is
+# none. The engine rate is doubled (1.6e-5) because losing either engine is folded into the
+# one engine modelled.
 components:
-  rudder:  {failure_rate_per_h: 2.0e-6}
-  aileron: {failure_rate_per_h: 2.0e-6}
-  engine:  {failure_rate_per_h: 1.6e-5}
+  rudder:  {failure_rate_per_h: 2.0e-6, repair_rate_per_h: 0.0}
+  aileron: {failure_rate_per_h: 2.0e-6, repair_rate_per_h: 0.0}
+  engine:  {failure_rate_per_h: 1.6e-5, repair_rate_per_h: 0.0}
 
 # Which components each effector needs; a state may only close a loop with an effector
 # whose components are all working.

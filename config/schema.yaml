@@ -7,7 +7,8 @@ type: object
 additionalProperties: false
 required: [aircraft, aero, lattice, perturbed_variables, design_variables, components, effectors,
            states, mission_durations_h, rate_perturbation_factors, scenario, flight, tuning, reachability, report,
-           published, safety, checks, anchoring, validity, variants, comparison]
+           published, safety, acknowledged_unusual, checks, anchoring, validity, variants,
+           comparison]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -49,11 +50,11 @@ $defs:
   panelling:
     type: object
     additionalProperties: false
-    required: [nchord, nspan]
+    required: [nchord, nspan, sspace]
     properties:
       nchord: {type: integer, minimum: 1, maximum: 60}
       nspan: {type: integer, minimum: 1, maximum: 200}
-      sspace: {type: number, minimum: -3, maximum: 3, default: 1.0}
+      sspace: {type: number, minimum: -3, maximum: 3}
   per_drag_component_fraction:
     type: object
     additionalProperties: false
@@ -395,10 +396,10 @@ properties:
     additionalProperties:
       type: object
       additionalProperties: false
-      required: [failure_rate_per_h]
+      required: [failure_rate_per_h, repair_rate_per_h]
       properties:
         failure_rate_per_h: {$ref: "#/$defs/nonnegative"}
-        repair_rate_per_h: {$ref: "#/$defs/nonnegative", default: 0.0}
+        repair_rate_per_h: {$ref: "#/$defs/nonnegative"}
 
   effectors:
     type: object
@@ -705,7 +706,6 @@ properties:
     type: array
     items: {type: string}
     uniqueItems: true
-    default: []
 
   safety:
     type: object

@@ -105,7 +105,10 @@ def test_two_engines_with_repair_reach_hand_derived_steady_state():
 
 def test_five_components_list_all_32_states():
     names = ["rudder", "aileron", "engine", "elevator", "flap"]
-    components = {c: {"failure_rate_per_h": 1e-5 * (k + 1)} for k, c in enumerate(names)}
+    components = {
+        c: {"failure_rate_per_h": 1e-5 * (k + 1), "repair_rate_per_h": 0.0}
+        for k, c in enumerate(names)
+    }
     sets = failure_sets(names)
     assert len(sets) == 32 and len(set(sets)) == 32
     state_sets = {("N" if not s else f"S{i}"): [s] for i, s in enumerate(sets)}
@@ -119,7 +122,10 @@ def test_five_components_list_all_32_states():
 
 
 def test_aggregating_sets_sums_their_probabilities():
-    components = {"a": {"failure_rate_per_h": 1e-3}, "b": {"failure_rate_per_h": 2e-3}}
+    components = {
+        "a": {"failure_rate_per_h": 1e-3, "repair_rate_per_h": 0.0},
+        "b": {"failure_rate_per_h": 2e-3, "repair_rate_per_h": 0.0},
+    }
     each_set = {("N" if not s else "+".join(sorted(s))): [s] for s in failure_sets(["a", "b"])}
     fine = state_probabilities(components, each_set, [100.0])
     coarse = state_probabilities(

@@ -28,8 +28,8 @@ def merged(base_config, overlay):
 
 @pytest.fixture(scope="module")
 def study_config():
-    """The study config as the workflow holds it: validated, the schema's defaults filled in
-    (an overlay is merged into that)."""
+    """The study config as the workflow holds it: validated (an overlay is merged into
+    that)."""
     from msda.config import load
 
     return load("config/config.yaml")[0]

@@ -56,7 +56,7 @@ class Config:
     path : Path
         The config file (its schema, ``schema.yaml``, beside it).
     values : dict
-        The config with the schema's defaults filled in, as the workflow sees it.
+        The validated config, as the workflow sees it.
     study : msda.config.Study
         Its geometry, state and component ids.
     """
@@ -81,7 +81,7 @@ def load_config(path: str | Path = "config/config.yaml", variant: str | None = N
     if variant is not None:
         from msda.variants import variant_model
 
-        overlays = values.get("variants", {})
+        overlays = values["variants"]
         if variant not in overlays:
             raise ConfigError(
                 f"variants: no variant {variant!r} in {path}; variants: "

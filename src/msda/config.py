@@ -324,7 +324,7 @@ def _check_plausibility(config: dict, design_values: dict) -> tuple[str, ...]:
     config has not acknowledged."""
     from msda.plausibility import RULE_IDS, evaluate
 
-    acknowledged = config.get("acknowledged_unusual", [])
+    acknowledged = config["acknowledged_unusual"]
     unknown = [a for a in acknowledged if a not in RULE_IDS]
     if unknown:
         raise ConfigError(

@@ -313,7 +313,7 @@ def models(config: dict, schema_path: str | Path) -> dict[str, Model]:
     workflow runs. ``config`` is the main config, validated against the schema."""
     main = Model(MAIN, MAIN_ROOT, config, check(config), frozenset(RULES))
     out = {main.root: main}
-    for name, overlay in config.get("variants", {}).items():
+    for name, overlay in config["variants"].items():
         model = variant_model(name, overlay, main, schema_path)
         out[model.root] = model
     return out

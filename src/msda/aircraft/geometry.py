@@ -411,8 +411,8 @@ def lattice_configuration(
     ----------
     geometry : AircraftGeometry
     lattice : dict
-        The config's ``lattice`` section: per surface ``nchord``, ``nspan`` and the
-        ``components`` grouping (surfaces in one group share an AVL COMPONENT).
+        The config's ``lattice`` section: per surface ``nchord``, ``nspan`` and ``sspace``,
+        and the ``components`` grouping (surfaces in one group share an AVL COMPONENT).
     lift_slope_factor : dict
         Section lift slope over 2 pi per surface (AVL's CLAF).
     ref_ft : tuple of float
@@ -481,7 +481,7 @@ def _surface(p: Planform, spacing: dict, component: int, claf: float) -> Surface
         nchord=spacing["nchord"],
         cspace=1.0,
         nspan=spacing["nspan"],
-        sspace=spacing.get("sspace", 1.0),
+        sspace=spacing["sspace"],
         component=component,
         yduplicate=None if p.vertical else 0.0,
     )

@@ -122,8 +122,8 @@ def state_probabilities(
     Parameters
     ----------
     components : mapping
-        Component id to ``{"failure_rate_per_h": ..., "repair_rate_per_h": ...}`` (1/h;
-        the repair rate is optional).
+        Component id to ``{"failure_rate_per_h": ..., "repair_rate_per_h": ...}`` (1/h),
+        as config ``components`` holds them.
     state_failure_sets : mapping
         State id to its failure sets (`msda.config.Study.state_failure_sets`).
     durations_h : sequence of float
@@ -137,7 +137,7 @@ def state_probabilities(
     ids = list(components)
     a = generator(
         [components[c]["failure_rate_per_h"] for c in ids],
-        [components[c].get("repair_rate_per_h", 0.0) for c in ids],
+        [components[c]["repair_rate_per_h"] for c in ids],
     )
     return aggregate(set_probabilities(a, durations_h), ids, state_failure_sets)
 
