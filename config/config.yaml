@@ -133,10 +133,14 @@ aircraft:
       cabin_air: {component: fuselage, drag_area_ft2: 0.04}
   jsbsim:
     # the flight model's effectors and propulsion (msda.aircraft.jsbsim_model explains each)
-    control_limits:                     # deg, AVL signs; King Air 200 travel (CAE SimuFlite)
-      elevator_deg: [-20.0, 14.0]
-      aileron_deg: [-21.0, 21.0]        # antisymmetric equivalent of 25 deg up / 17 down
+    # deg, AVL signs (trailing edge down positive); King Air 200 travel (CAE SimuFlite King
+    # Air 200 training material, flight-controls chapter)
+    control_limits:
+      elevator_deg: [-20.0, 14.0]       # 20 deg up, 14 down
+      aileron_deg: [-21.0, 21.0]        # antisymmetric equivalent of 25 deg up / 17 down: (25 + 17)/2
       rudder_deg: [-25.0, 25.0]         # standard light-twin value, no public figure
+      # a standard rate for manual cable-driven surfaces (the rudder's pneumatic boost does
+      # not make it faster)
       elevator_rate_deg_s: 60.0
       aileron_rate_deg_s: 60.0
       rudder_rate_deg_s: 60.0

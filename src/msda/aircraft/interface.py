@@ -38,15 +38,11 @@ class Governor:
 
 @dataclass(frozen=True)
 class ControlLimits:
-    """Deflection limits (deg, AVL signs) and rate limits (deg/s) of the three surfaces.
+    """Deflection limits (deg, AVL signs) and rate limits (deg/s) of the three surfaces:
+    config ``aircraft.jsbsim.control_limits``, whose comments give each value's source.
 
-    King Air 200 travel (CAE SimuFlite King Air 200 training material, flight-controls
-    chapter): elevator 20 deg up / 14 deg down, so -20/+14 with trailing edge down positive;
-    ailerons 25 deg up / 17 deg down. The lattice deflects the two ailerons antisymmetrically
-    by the same angle, so the aileron limit is the equivalent antisymmetric deflection, half
-    the total travel, (25 + 17)/2 = 21 deg. Rudder: +-25 deg, a standard value for a light
-    twin (no public King Air figure found). Rates: 60 deg/s, a standard value for manual
-    cable-driven surfaces (the rudder's pneumatic boost does not make it faster).
+    The lattice deflects the two ailerons antisymmetrically by the same angle, so the aileron
+    limit is the equivalent antisymmetric deflection, half the total travel.
     """
 
     elevator_deg: tuple[float, float]

@@ -1,6 +1,6 @@
 """The metrics of one flight, exactly as docs/method.md#metrics defines them.
 
-Over the metric window (t = 40 s to 60 s by default):
+Over the metric window (config ``scenario.metric_window_s``):
 
 - ``ps_fpm``: specific excess power ``dh/dt + (V/g) dV/dt`` with V the true airspeed, in
   ft/min, averaged over the window. The average of a derivative is its difference over the
