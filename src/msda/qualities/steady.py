@@ -49,7 +49,7 @@ from msda.flight.restart import (
     settle_under_governor,
     spin_up,
 )
-from msda.flight.trim import theta_from_flight_path
+from msda.flight.trim import TrimSettings, theta_from_flight_path
 from msda.units import FT_TO_IN, G_FT_S2, S_PER_MIN
 
 #: The variables of a steady point: airspeed (KCAS), angles and surface trims (rad).
@@ -74,7 +74,8 @@ class Engines:
 class SteadySettings:
     """Numerical settings of the steady solves (these are their only home).
 
-    The tolerances and the angular weight are the trim's (`msda.flight.trim.TrimSettings`);
+    The tolerances, the angular weight, the evaluation budget and the finite-difference step
+    are the trim's (`msda.flight.trim.TrimSettings`, read from there);
     ``rpm_tolerance`` (rpm) is how far a re-settled propeller may move for the solve to be
     consistent with it; ``max_settles`` bounds that repetition. ``restart`` settles the
     propellers to a change of a thousandth of an rpm per frame (a hundredth of its
@@ -83,13 +84,13 @@ class SteadySettings:
     within about 0.3 rpm, and 1 rpm moves its drag by about 0.1 %.
     """
 
-    accel_tolerance_ft_s2: float = 1e-5
-    angular_tolerance_rad_s2: float = 1e-6
-    angular_weight_ft: float = 25.0
+    accel_tolerance_ft_s2: float = TrimSettings.accel_tolerance_ft_s2
+    angular_tolerance_rad_s2: float = TrimSettings.angular_tolerance_rad_s2
+    angular_weight_ft: float = TrimSettings.angular_weight_ft
     rpm_tolerance: float = 1.0
     max_settles: int = 6
-    max_evaluations: int = 400
-    finite_difference_step: float = 1e-6
+    max_evaluations: int = TrimSettings.max_evaluations
+    finite_difference_step: float = TrimSettings.finite_difference_step
     restart: RestartSettings = field(
         default_factory=lambda: RestartSettings(spin_up_rpm_tolerance=0.1)
     )
