@@ -29,7 +29,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402  (after the thread limits, set before numpy loads)
 
-from msda.aircraft.aero import analyse  # noqa: E402  (after the thread limits, set before numpy loads)
+from msda.aircraft.aero import analyse, flight_condition  # noqa: E402  (after the thread limits, set before numpy loads)
 from msda.aircraft.avlfile import read_avl  # noqa: E402  (after the thread limits, set before numpy loads)
 from msda.aircraft.geometry import build, lattice_configuration  # noqa: E402  (after the thread limits, set before numpy loads)
 from msda.aircraft.mass import mass_properties  # noqa: E402  (after the thread limits, set before numpy loads)
@@ -61,11 +61,13 @@ def king_air_sized() -> Configuration:
 
 
 def king_air(config: dict, study) -> Configuration:
-    """The baseline King Air's lifting surfaces, moment reference at its CG."""
+    """The baseline King Air's lifting surfaces, moment reference at its CG, at the
+    scenario's Mach number (as the aero stage runs them)."""
     geometry = build(config["aircraft"], study.design_point("baseline"))
     cg = tuple(mass_properties(geometry, config["aircraft"]).cg_ft)
+    mach = flight_condition(config["scenario"]).mach
     return lattice_configuration(
-        geometry, config["lattice"], config["aero"]["section_lift_slope_factor"], cg, 0.23
+        geometry, config["lattice"], config["aero"]["section_lift_slope_factor"], cg, mach
     )
 
 

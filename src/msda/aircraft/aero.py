@@ -160,7 +160,7 @@ class FlightCondition:
     qbar_psf: float
 
 
-def _flight_condition(scenario: dict) -> FlightCondition:
+def flight_condition(scenario: dict) -> FlightCondition:
     """The scenario's flight condition in the standard atmosphere."""
     altitude_ft = scenario["altitude_ft"]
     tas_fps = tas_from_cas_fps(scenario["airspeed_kcas"], altitude_ft)
@@ -797,7 +797,7 @@ def analyse(
     geometry = build(aircraft, design)
     loading = _loading(geometry, aircraft)
     cg_ft = loading.cg_ft
-    condition = _flight_condition(scenario)
+    condition = flight_condition(scenario)
     lattices = _lattices(
         geometry, lattice, aero["section_lift_slope_factor"], cg_ft, condition.mach
     )
