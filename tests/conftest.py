@@ -10,10 +10,16 @@ ROOT = Path(__file__).resolve().parents[1]
 CONFIG_DIR = ROOT / "config"
 
 
-@pytest.fixture(scope="session")
-def base_config() -> dict:
+def read_study_config() -> dict:
+    """config/config.yaml as read (not validated): a fresh copy each call, for the settings a
+    test module needs before any fixture runs (their one home is that file)."""
     with (CONFIG_DIR / "config.yaml").open() as f:
         return yaml.safe_load(f)
+
+
+@pytest.fixture(scope="session")
+def base_config() -> dict:
+    return read_study_config()
 
 
 @pytest.fixture
@@ -32,7 +38,7 @@ def write_config(config: dict, folder: Path) -> Path:
 
 
 AIRFRAME_NAME = "ka200"
-AIRFRAME_DT_S = 1.0 / 120.0
+AIRFRAME_DT_S = read_study_config()["flight"]["dt_s"]
 
 
 def airframe_folder(root: Path) -> Path:
