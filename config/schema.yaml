@@ -1,8 +1,10 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: msda study configuration
 description: >
-  Structure, types and ranges of config/config.yaml. Checks a schema cannot express
-  (level order, state coverage, effector availability) are made by msda.config.
+  Structure, types and ranges of config/config.yaml, the first of the validation's three
+  stages (config/README.md#validation): the rules across fields a schema cannot express
+  (level order, state coverage, effector availability) are msda.config's, the physics
+  msda.plausibility's. It declares no defaults: every value is config.yaml's.
 type: object
 additionalProperties: false
 required: [aircraft, aero, lattice, perturbed_variables, design_variables, components, effectors,

@@ -1,19 +1,35 @@
 """The study configuration: loading, validation and the ids every stage shares.
 
 `read_config_file` reads a YAML (or JSON) config file and refuses a key written twice in
-one mapping (YAML would silently keep the last). `config/schema.yaml` fixes structure,
-types and ranges; `check` adds what a JSON schema cannot say: every number finite (a
-schema's minimum and maximum let NaN through), level order, coverage of every failure set by
-exactly one state, effectors that exist and still work, and the physical plausibility of
-every geometry and of the scenario (`msda.plausibility`: impossible values refused, unusual
-ones warned about). All of it runs before any job starts, so a bad config never reaches, and
-never deletes, anything in ``results/``. `with_overlay` applies an overlay (a
-``--configfile`` file, a model variant) and checks the result the same way.
+one mapping (YAML would silently keep the last). Every setting and its default value live in
+``config/config.yaml``; the schema declares no defaults and the settings classes that read
+a section (``from_config``) have none, so a value has one home.
+
+Validation runs in three stages, in this order, and each check is made in one of them only:
+
+1. **Schema** (`validate`, ``config/schema.yaml`` through `snakemake.utils.validate`):
+   structure, types and the range of each value on its own (required keys, no unknown
+   ones, enums, minimum and maximum).
+2. **Structure** (`check`'s ``_check_*`` functions): what a JSON schema cannot say, rules
+   across fields or about the whole config: every number finite (a schema's minimum and
+   maximum let NaN through), level order, coverage of every failure set by exactly one
+   state, effectors that exist and still work, the relay amplitudes the states need, ranges
+   whose ends are two fields (``min < max``, a last poll step within the first), the steps
+   that divide the record interval, the tables' grids, the report's and the validity's
+   references.
+3. **Plausibility** (`msda.plausibility`, through ``_check_plausibility``): physics of
+   every geometry built and of the scenario; impossible values refused, unusual ones warned
+   about. It runs on a config the first two stages passed.
+
+A check belongs to the first stage that can say it; a builder reading the config does not
+repeat it. All of it runs before any job starts, so a bad config never reaches, and never
+deletes, anything in ``results/``. `with_overlay` applies an overlay (a ``--configfile``
+file, a model variant) and checks the result the same way.
 
 Ids used in wildcards, file names and table columns:
 
 - geometries: ``baseline``, ``<variable>_low``, ``<variable>_high``;
-- states: the keys of ``states`` (``N``, ``S1`` ... ``S7`` by default);
+- states: the keys of ``states`` (``N``, ``S1`` ... ``S7`` in the study);
 - components: the keys of ``components``.
 """
 
@@ -191,7 +207,8 @@ def merge(base: dict, overlay: dict) -> dict:
 
 
 def validate(config: dict, schema_path: str | Path, source: str) -> None:
-    """Validate against the JSON schema, filling in its defaults (as the workflow does).
+    """Validate against the JSON schema, as the workflow does (stage 1 of the module
+    docstring's validation).
 
     Raises
     ------
@@ -209,13 +226,13 @@ def validate(config: dict, schema_path: str | Path, source: str) -> None:
 def load(config_path: str | Path, overlays=()) -> tuple[dict, Study]:
     """Read, schema-validate and check a config file, with optional overlay files on top.
 
-    The schema is ``schema.yaml`` beside the config file. Defaults declared in the schema
-    are filled in, exactly as the workflow does at start-up.
+    The schema is ``schema.yaml`` beside the config file; the three stages of the module
+    docstring's validation run, exactly as the workflow runs them at start-up.
 
     Returns
     -------
     config : dict
-        The validated config with schema defaults filled in.
+        The validated config.
     study : Study
     """
     config_path = Path(config_path)
@@ -267,9 +284,10 @@ def with_overlay(
 
 
 def check(config: dict) -> Study:
-    """Make the checks a JSON schema cannot express and derive the study's ids.
+    """The structure and plausibility stages (2 and 3 of the module docstring) and the
+    study's ids.
 
-    Expects a config already validated against ``config/schema.yaml``.
+    Expects a config already validated against ``config/schema.yaml`` (stage 1).
 
     Raises
     ------
