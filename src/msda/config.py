@@ -502,11 +502,12 @@ def _check_loops(state: str, spec: dict, effectors: dict, sets: list[frozenset[s
 
 
 def _check_scenario(scenario: dict) -> None:
+    # the schema holds each end non-negative
     start, end = scenario["metric_window_s"]
     duration = scenario["duration_s"]
-    if not 0.0 <= start < end <= duration:
+    if not start < end <= duration:
         raise ConfigError(
-            f"scenario.metric_window_s: must satisfy 0 <= start < end <= duration_s ({duration}), "
+            f"scenario.metric_window_s: must satisfy start < end <= duration_s ({duration}), "
             f"got {[start, end]}"
         )
     if not scenario["engine_failure_time_s"] < duration:

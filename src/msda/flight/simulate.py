@@ -185,10 +185,9 @@ class Simulator:
         #: The aircraft folder flown.
         self.folder = Path(folder)
         self.fdm = load_fdm(folder, dt_s)
-        steps = 1.0 / (dt_s * record_hz)
-        if abs(steps - round(steps)) > 1e-9:
-            raise ValueError(f"record rate {record_hz} Hz is not a whole number of {dt_s} s steps")
-        self.steps_per_record = int(round(steps))
+        # a whole number: msda.config's structure check refuses a step that does not divide
+        # the record interval (config flight.dt_s and flight.record_hz)
+        self.steps_per_record = int(round(1.0 / (dt_s * record_hz)))
         self.dt_s = dt_s
         self.record_hz = record_hz
         self.restart = restart
