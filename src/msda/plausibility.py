@@ -11,9 +11,12 @@ every design variable's low and high level) with two ranges:
   practice). A warning, which ``acknowledged_unusual`` in the config silences rule by rule,
   so that another aircraft is not refused.
 
-Ranges are written as intervals, ``(`` and ``)`` open, ``[`` and ``]`` closed, ``inf`` for no
-bound; a bound may be a config path (``aircraft.mass.max_mach``). A NaN value lies in no
-range. config/README.md lists every rule with its ranges (a test holds the two together).
+A ``possible`` range holds only what the schema (``config/schema.yaml``, which runs first)
+does not already refuse: a rule on one config value whose whole possible range is the
+schema's has none (``None``) and judges only the usual one. Ranges are written as intervals,
+``(`` and ``)`` open, ``[`` and ``]`` closed, ``inf`` for no bound; a bound may be a config
+path (``aircraft.mass.max_mach``). A NaN value lies in no range. config/README.md lists
+every rule with its ranges (a test holds the two together).
 
 Adding a rule is one line in `RULES`: an id, what the value is (with its unit), the config
 fields that set it, the value as a function of a `Point`, and the two ranges.
@@ -319,7 +322,7 @@ def _builds(p: Point) -> float:
     return 1.0 if p.geometry is not None else 0.0
 
 
-def setting(rule_id: str, what: str, path: str, possible: str, usual=None, of=None) -> Rule:
+def setting(rule_id: str, what: str, path: str, possible: str | None, usual=None, of=None) -> Rule:
     """A config value (or ``of`` it), once."""
     return Rule(rule_id, what, (path,), lambda p: (of or float)(p.cfg(path)), possible, usual)
 
@@ -390,7 +393,7 @@ RULES: tuple[Rule, ...] = (
                _NAC + ".length_ft"),
               lambda p: k_fus_position(p.geometry.nacelles[1], p.geometry.wing), K_FUS_RANGE),
     # the fixed aircraft, once
-    *(setting(f"{k}_taper", f"{k} taper ratio", f"{path}.taper_ratio", "(0, 1]", "[0.2, 1]")
+    *(setting(f"{k}_taper", f"{k} taper ratio", f"{path}.taper_ratio", None, "[0.2, 1]")
       for k, path in (("wing", _W), ("htail", _HT), ("vtail", _VT))),
     setting("aileron_span", "aileron span, fraction of the semispan",
             _W + ".aileron_span_fraction", "(0, 1]", of=_span),
@@ -434,33 +437,33 @@ RULES: tuple[Rule, ...] = (
          "(0, 1.5)", "[0, 0.95]"),
     # aerodynamic tables and the lattice
     *(setting(f"lattice_{s}_nchord", f"chordwise panels of the {s}", f"lattice.{s}.nchord",
-              "[1, inf)", "[4, 60]") for s in ("wing", "htail", "vtail")),
+              None, "[4, 60]") for s in ("wing", "htail", "vtail")),
     *(setting(f"lattice_{s}_nspan", f"spanwise panels of the {s}", f"lattice.{s}.nspan",
-              "[1, inf)", "[8, 200]") for s in ("wing", "htail", "vtail")),
+              None, "[8, 200]") for s in ("wing", "htail", "vtail")),
     setting("alpha_sweep_points", "angles tabulated, start up to stop by step",
             "aero.alpha_sweep_deg", "[2, 10000]", "[5, 100]", of=_table_points),
     setting("polar_points", "angles tabulated, start up to stop by step",
             "aero.polar_alpha_deg", "[2, 100000]", "[10, 1000]", of=_table_points),
     setting("fin_aspect_ratio_factor", "fin's effective over geometric aspect ratio (end plate, "
-            "body)", "aero.fin.effective_aspect_ratio_factor", _POS, "[1, 3]"),
-    setting("fin_clmax", "fin's CLmax on its own area", "aero.fin.clmax", _POS, "[0.5, 1.6]"),
+            "body)", "aero.fin.effective_aspect_ratio_factor", None, "[1, 3]"),
+    setting("fin_clmax", "fin's CLmax on its own area", "aero.fin.clmax", None, "[0.5, 1.6]"),
     setting("fin_stall_angle", "fin's local stall incidence, deg", "aero.fin.alpha_clmax_deg",
-            "(0, 90)", "[12, 35]"),
+            None, "[12, 35]"),
     setting("crossflow_drag", "bodies' crossflow drag coefficient",
-            "aero.crossflow_drag_coefficient", _POS, "[0.3, 1.5]"),
+            "aero.crossflow_drag_coefficient", None, "[0.3, 1.5]"),
     Rule("drag_items_area", "itemized missing drag, fixed drag areas summed, ft2",
          ("aircraft.drag.excrescences",), _fixed_drag_area_ft2, _NONNEG, "[0, 10]"),
     Rule("drag_items_fraction", "itemized missing drag, largest fraction of a component's drag",
          ("aircraft.drag.excrescences",), _largest_drag_fraction, _NONNEG, "[0, 0.3]"),
     setting("vmca_bank", "VMCA check's bank toward the operating engine, deg",
-            "checks.vmca.bank_deg", "[0, 90)", "[0, 5]"),
+            "checks.vmca.bank_deg", None, "[0, 5]"),
     setting("vmca_cg", "VMCA check's CG, fraction of the MAC", "checks.vmca.cg_mac_fraction",
-            "(-1, 2)", "[0, 0.5]"),
+            None, "[0, 0.5]"),
     Rule("polar_covers_departure", "polar reach min(-start, stop) minus the departure alpha, "
          "deg", ("aero.polar_alpha_deg", "flight.departure.max_abs_alpha_deg"), _polar_margin,
          None, _NONNEG),
     # the scenario, the flight and the tuning
-    setting("scenario_duration", "scenario length, s", "scenario.duration_s", _POS, "[10, 600]"),
+    setting("scenario_duration", "scenario length, s", "scenario.duration_s", None, "[10, 600]"),
     Rule("scenario_mach", "Mach number of the scenario", _SCENARIO, _mach, "[0, 1)",
          "[0, aircraft.mass.max_mach]"),
     Rule("engine_failure_before_window", "metric window start minus engine failure time, s",
