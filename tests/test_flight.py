@@ -2,6 +2,7 @@
 flies without departing and its bank settles, a flight is reproducible to the bit, a
 forced departure is a result with finite metrics, and the relay finds the ultimate point."""
 
+import dataclasses
 import math
 import shutil
 
@@ -12,7 +13,7 @@ from conftest import open_study_case
 from msda.aircraft.interface import aircraft_folder
 from msda.flight.gains import Gains
 from msda.flight.metrics import flight_metrics
-from msda.flight.simulate import Departure, load_fdm
+from msda.flight.simulate import load_fdm
 from msda.tuning.relay import RelaySettings, limit_cycle, tune_case
 
 
@@ -76,9 +77,9 @@ def test_engine_out_is_reproducible_and_yaws_left(base_config, baseline, nominal
 def test_forced_departure_is_a_result_with_finite_metrics(base_config, baseline, nominal):
     _, gains, _ = nominal
     case = open_study_case(base_config, baseline, "N")
-    case.simulator.departure = Departure(
-        max_abs_alpha_deg=30.0, max_abs_beta_deg=30.0, max_abs_rate_deg_s=120.0, min_agl_ft=4990.0
-    )
+    # the study's departure limits (config flight.departure), the ground raised to 10 ft
+    # below the start
+    case.simulator.departure = dataclasses.replace(case.simulator.departure, min_agl_ft=4990.0)
     bad = {**gains, "bank": Gains(kp=-gains["bank"].kp * 20)}  # positive feedback on bank
     flight = _fly(case, bad)
     assert flight.departure_reason and flight.departed
