@@ -72,10 +72,10 @@ class Engines:
 
 @dataclass(frozen=True)
 class SteadySettings:
-    """Numerical settings of the steady solves (these are their only home).
+    """Numerical settings of the steady solves, not config settings: the tolerances, the
+    angular weight, the evaluation budget and the finite-difference step are the trim's,
+    read from `msda.flight.trim.TrimSettings` (their home), the rest have theirs here.
 
-    The tolerances, the angular weight, the evaluation budget and the finite-difference step
-    are the trim's (`msda.flight.trim.TrimSettings`, read from there);
     ``rpm_tolerance`` (rpm) is how far a re-settled propeller may move for the solve to be
     consistent with it; ``max_settles`` bounds that repetition. ``restart`` settles the
     propellers to a change of a thousandth of an rpm per frame (a hundredth of its
