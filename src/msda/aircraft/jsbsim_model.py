@@ -597,6 +597,12 @@ def _axis(aero, name: str, terms) -> None:
 
 # the STABILITY_COLUMNS of the large-sideslip tables, one per axis
 _CD_S, _CY, _CL_S, _ROLL_S, _PITCH_S, _YAW_S = STABILITY_COLUMNS
+#: Per lateral-directional coefficient: its functions' prefix, its label and its table column.
+_LATERAL = {
+    "CY": ("side", "Side force", _CY),
+    "Cl": ("roll", "Roll", _ROLL_S),
+    "Cn": ("yaw", "Yaw", _YAW_S),
+}
 
 
 def _drag_axis(aero, f: _Factors) -> None:
@@ -612,20 +618,24 @@ def _drag_axis(aero, f: _Factors) -> None:
     )
 
 
-def _side_force_axis(aero, f: _Factors) -> None:
-    force = prop.force_term
+def _lateral_axis(aero, f: _Factors, axis: str, c: str, term, length: str | None) -> None:
+    """One lateral-directional axis (side force, roll or yaw): the airframe's and the fin's
+    (alpha, beta) tables, the rate derivatives' alpha tables and the aileron's derivative.
+
+    ``c`` is the coefficient (``CY``, ``Cl``, ``Cn``; `_LATERAL` its names and table
+    column), ``term`` the kind of function (`msda.aircraft.properties.force_term` or
+    ``moment_term``) and ``length`` the reference length (None for a force).
+    """
+    prefix, label, column = _LATERAL[c]
     ps, rs, da = prop.PS_HAT, prop.RS_HAT, prop.surface_position("aileron")
-    _axis(
-        aero,
-        "Y",
-        [
-            (force("side_beta"), "Side force: airframe(alpha, beta)", None, f.airframe(_CY)),
-            (force("side_fin"), "Side force: fin(alpha, beta, dr)", None, f.fin(_CY)),
-            (force("side_p"), "Side force: CYp(alpha) ps^", None, f.lateral_table("CYp", ps)),
-            (force("side_r"), "Side force: CYr(alpha) rs^", None, f.lateral_table("CYr", rs)),
-            (force("side_da"), "Side force: CYda da", None, f.derivative("CYda", da)),
-        ],
-    )
+    tables = [
+        ("beta", "airframe(alpha, beta)", f.airframe(column)),
+        ("fin", "fin(alpha, beta, dr)", f.fin(column)),
+        ("p", f"{c}p(alpha) ps^", f.lateral_table(f"{c}p", ps)),
+        ("r", f"{c}r(alpha) rs^", f.lateral_table(f"{c}r", rs)),
+        ("da", f"{c}da da", f.derivative(f"{c}da", da)),
+    ]
+    _axis(aero, axis, [(term(f"{prefix}_{k}"), f"{label}: {d}", length, x) for k, d, x in tables])
 
 
 def _lift_axis(aero, f: _Factors) -> None:
@@ -641,22 +651,6 @@ def _lift_axis(aero, f: _Factors) -> None:
             (force("lift_q"), "Lift: CLq q^", None, f.derivative("CLq", q)),
             (force("lift_alphadot"), "Lift: CLadot adot^", None, f.derivative("CLadot", adot)),
             (force("lift_de"), "Lift: CLde de", None, f.derivative("CLde", de)),
-        ],
-    )
-
-
-def _roll_axis(aero, f: _Factors) -> None:
-    moment, b = prop.moment_term, prop.WING_SPAN_FT
-    ps, rs, da = prop.PS_HAT, prop.RS_HAT, prop.surface_position("aileron")
-    _axis(
-        aero,
-        "ROLL",
-        [
-            (moment("roll_beta"), "Roll: airframe(alpha, beta)", b, f.airframe(_ROLL_S)),
-            (moment("roll_fin"), "Roll: fin(alpha, beta, dr)", b, f.fin(_ROLL_S)),
-            (moment("roll_p"), "Roll: Clp(alpha) ps^", b, f.lateral_table("Clp", ps)),
-            (moment("roll_r"), "Roll: Clr(alpha) rs^", b, f.lateral_table("Clr", rs)),
-            (moment("roll_da"), "Roll: Clda da", b, f.derivative("Clda", da)),
         ],
     )
 
@@ -683,22 +677,6 @@ def _pitch_axis(aero, f: _Factors) -> None:
     )
 
 
-def _yaw_axis(aero, f: _Factors) -> None:
-    moment, b = prop.moment_term, prop.WING_SPAN_FT
-    ps, rs, da = prop.PS_HAT, prop.RS_HAT, prop.surface_position("aileron")
-    _axis(
-        aero,
-        "YAW",
-        [
-            (moment("yaw_beta"), "Yaw: airframe(alpha, beta)", b, f.airframe(_YAW_S)),
-            (moment("yaw_fin"), "Yaw: fin(alpha, beta, dr)", b, f.fin(_YAW_S)),
-            (moment("yaw_p"), "Yaw: Cnp(alpha) ps^", b, f.lateral_table("Cnp", ps)),
-            (moment("yaw_r"), "Yaw: Cnr(alpha) rs^", b, f.lateral_table("Cnr", rs)),
-            (moment("yaw_da"), "Yaw: Cnda da", b, f.derivative("Cnda", da)),
-        ],
-    )
-
-
 def _aerodynamics(root, tables: AeroTables, propulsion: PropulsionParams):
     """The ``<aerodynamics>`` element: the derivatives as properties, the rates, the
     propellers' functions, then the six axes (`msda.aircraft.aero` for the model)."""
@@ -719,8 +697,12 @@ def _aerodynamics(root, tables: AeroTables, propulsion: PropulsionParams):
             "resolved in body axes; alpha and beta in deg, the rudder in rad "
         )
     )
-    for axis in (_drag_axis, _side_force_axis, _lift_axis, _roll_axis, _pitch_axis, _yaw_axis):
-        axis(aero, factors)
+    _drag_axis(aero, factors)
+    _lateral_axis(aero, factors, "Y", "CY", prop.force_term, None)
+    _lift_axis(aero, factors)
+    _lateral_axis(aero, factors, "ROLL", "Cl", prop.moment_term, prop.WING_SPAN_FT)
+    _pitch_axis(aero, factors)
+    _lateral_axis(aero, factors, "YAW", "Cn", prop.moment_term, prop.WING_SPAN_FT)
     return aero
 
 
