@@ -120,7 +120,7 @@ def airframe_root(baseline_model, base_config, tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def baseline(base_config, baseline_model, tmp_path_factory):
     """The baseline aircraft folder, with the autopilot, and its trim, written as the
-    aircraft rule writes them; and the checked study."""
+    flight_model rule writes them; and the checked study."""
     from msda.aircraft.interface import aircraft_folder
     from msda.aircraft.jsbsim_model import AeroTables
     from msda.config import check

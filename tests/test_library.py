@@ -2,7 +2,7 @@
 
 References: the example must print what docs/library.md shows below it (a doctest), and a
 flight flown through the front end must be the workflow's flight of the same case, bit for
-bit: the baseline fixture builds the aircraft as rule aircraft does and opens the case as
+bit: the baseline fixture builds the aircraft as rule flight_model does and opens the case as
 rule fly does; the stored-case block is checked against the flight rule fly stored.
 """
 

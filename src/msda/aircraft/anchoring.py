@@ -20,7 +20,7 @@ msda's.
 The JSBSim aircraft reads more than the derivatives: tables in alpha and beta. Anchoring
 carries into each so that it passes through the anchored value and slope at the start's
 angle of attack, which the anchored lift line moves (`start_alpha_deg`: where it carries the
-turn's lift; the aircraft rule anchors again at the anchored aircraft's trim):
+turn's lift; the flight_model rule anchors again at the anchored aircraft's trim):
 
 - the lift polar with its stall is rebuilt by the polar's own model (`msda.aircraft.stall_blend`)
   with the anchored CL0 and CL_alpha and the stall at the same angle (CLmax offset and

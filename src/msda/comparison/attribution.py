@@ -136,7 +136,7 @@ def fractions(
 
 @dataclass(frozen=True)
 class CaseModel:
-    """One geometry's aero stage as the aircraft rule reads it, and the baseline's
+    """One geometry's aero stage as the flight_model rule reads it, and the baseline's
     derivatives its anchoring adds increments to."""
 
     tables: AeroTables

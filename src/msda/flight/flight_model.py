@@ -1,4 +1,4 @@
-"""The aircraft rule's work: one geometry's JSBSim aircraft with its controllers, and its
+"""The flight_model rule's work: one geometry's JSBSim aircraft with its controllers, and its
 trimmed start.
 
 `write_flight_model` writes the aircraft folder (`msda.aircraft.jsbsim_model`) with the
@@ -105,7 +105,7 @@ def build_flight_model(
     dt_s: float,
     anchor: Anchor | None = None,
 ) -> tuple[object, Trim, AeroTables]:
-    """Everything the aircraft rule writes in one geometry's aircraft folder: the aircraft
+    """Everything the flight_model rule writes in one geometry's aircraft folder: the aircraft
     with its controllers (`write_flight_model`, whose parameters these are), and its trimmed
     start (`solve_start` at step ``dt_s``) as the folder's JSBSim initialize file.
 

@@ -2,7 +2,7 @@
 autopilot and actuator layer, hundreds of gain sets at once (docs/method.md#refinement).
 
 The refinement's global search runs here; JSBSim then polishes and decides. The airframe is
-the linear model the aircraft job writes about the trimmed climbing turn
+the linear model the flight_model job writes about the trimmed climbing turn
 (`msda.linear.linearize`: ``x' = A (x - x0) + B (u - u0)``, inputs elevator, aileron, rudder
 and the left engine's throttle taken off), with the steady climb's altitude rate as a
 constant forcing (the climb moves density and so calibrated airspeed), integrated as JSBSim
@@ -502,7 +502,7 @@ def case_surrogate(case, model: LinearModel, trim, limits, throttle_lag_s: float
     case : Case
         Its state (failures, routing), setpoints, scenario and departure limits.
     model : LinearModel
-        The geometry's linear model about the trimmed start (the aircraft job's table).
+        The geometry's linear model about the trimmed start (the flight_model job's table).
     trim : msda.flight.trim.Trim
         The trimmed start: surface trims and calibrated airspeed.
     limits : msda.aircraft.interface.ControlLimits

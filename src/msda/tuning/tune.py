@@ -74,7 +74,7 @@ def tune_gains(
     aircraft_dir, trim_path, linear_path : path
         The aircraft folder (named by its geometry: the refinement's starts are seeded from
         the case's name), its trim and its linear model about the trim (the tables the
-        aircraft rule writes).
+        flight_model rule writes).
     state : dict
         `msda.config.Study.state_entry`.
     settings : mapping
