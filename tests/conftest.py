@@ -167,7 +167,7 @@ CI_CONFIG = ROOT / ".test" / "config" / "config.yaml"
 
 @pytest.fixture(scope="session")
 def linear_model(base_config, baseline):
-    """The baseline's linear model as the aircraft job writes and the tune job reads it."""
+    """The baseline's linear model as the flight_model job writes and the tune job reads it."""
     from msda.flight.simulate import load_fdm
     from msda.flight.trim_result import read_trim
     from msda.linear.linearize import linear_table, linearize, read_linear_model

@@ -131,7 +131,7 @@ def test_the_sideslip_tables_pass_through_the_anchored_slopes(
 def test_jsbsim_flies_table2_on_the_anchored_baseline(
     baseline_model, base_config, table2, tmp_path
 ):
-    """The anchored baseline built and trimmed as the aircraft rule builds it
+    """The anchored baseline built and trimmed as the flight_model rule builds it
     (`msda.flight.flight_model.build_flight_model` with an anchor), its derivatives probed in
     JSBSim at the trim: Table 2's, within the 0.65 % the flight model keeps to the aero
     stage's own (tests/test_trim.py), the scalar ones to 0.1 %."""

@@ -5,7 +5,7 @@ trimmed start.
 autopilot (`msda.flight.autopilot`) included; `solve_start` loads it and trims the study's
 climbing turn (`msda.flight.trim`); `build_flight_model` does both and adds the start to the
 folder as its JSBSim initialize file (`msda.flight.replay.write_initialize`). The workflow's
-aircraft job, the library front end (`msda.api`) and the tests' fixtures call
+flight_model job, the library front end (`msda.api`) and the tests' fixtures call
 `build_flight_model`, so the aircraft they fly is built one way.
 """
 
