@@ -1,10 +1,10 @@
 """A pipeline that holds up. Fast: an upstream file that is missing, garbage or not the file
 expected stops its reader with a message naming the file and the fault. On the CI config
-(slow): two clean runs give the same bytes in every file; kill -9 of snakemake at random
-moments, then the documented recovery (`msda recover`, then a rerun), ends the dead run's
-jobs and gives the same bytes, nothing half-written; a corrupt or foreign upstream file ends
-only its own job, naming the file; a folder with intermediates missing is reported
-incomplete and rebuilt."""
+(slow): two runs from an empty results/ give the same bytes in every file, the second one
+killed -9 at random moments and finished by the documented recovery (`msda recover`, then a
+rerun), which ends the dead run's jobs and leaves nothing half-written; a corrupt or foreign
+upstream file ends only its own job, naming the file; a folder with intermediates missing is
+reported incomplete and rebuilt."""
 
 import json
 import random
@@ -116,15 +116,6 @@ def test_a_truncated_table_is_called_corrupt(tmp_path):
 # ------------------------------------------------------------------ the workflow (slow)
 
 
-@pytest.mark.slow
-def test_two_clean_runs_give_identical_files(small_study, tmp_path):
-    work = copy_workflow(tmp_path)
-    small_config(work)
-    run = snakemake(work, "-c2", timeout=1200)
-    assert run.returncode == 0, run.stderr[-3000:]
-    assert_same_files(result_files(small_study), result_files(work))
-
-
 def _kill_snakemake_at(work, seconds: float) -> str | None:
     """Start ``snakemake -c2``, kill -9 the snakemake process alone after ``seconds``; the
     run id it recorded (None if it had not yet started its jobs)."""
@@ -143,7 +134,12 @@ def _kill_snakemake_at(work, seconds: float) -> str | None:
 
 
 @pytest.mark.slow
-def test_kill_nine_then_the_documented_recovery_finishes_the_same_study(small_study, tmp_path):
+def test_a_second_run_from_empty_killed_and_recovered_gives_identical_files(small_study, tmp_path):
+    """Two runs from an empty results/ give the same bytes in every file: the small study,
+    and a second run that kill -9 stops at three random moments, each followed by the
+    documented recovery (`msda recover`, then a rerun), which ends the dead run's jobs and
+    leaves nothing half-written. Every job of the second run runs again, in a process of its
+    own, so a job whose output is not determined by its inputs shows here."""
     from msda.run import processes_of
 
     work = copy_workflow(tmp_path)
