@@ -203,13 +203,45 @@ def small_config(work: Path) -> dict:
     return config
 
 
-@pytest.fixture(scope="session")
-def small_study(tmp_path_factory) -> Path:
-    """A workflow copy with the CI config, run once from an empty results/ (``-c2``)."""
-    from workflow_copy import copy_workflow, snakemake
+#: The small study's run: started in the background once the session's tests are collected,
+#: if any of them reads it (`small_study`), so that the tests that do not read it run while it
+#: is computed.
+_SMALL_STUDY: dict = {}
+
+
+def _start_small_study(tmp_path_factory):
+    from workflow_copy import BackgroundRun, copy_workflow
 
     work = copy_workflow(tmp_path_factory.mktemp("small-study"))
     small_config(work)
-    run = snakemake(work, "-c2", timeout=1200)
-    assert run.returncode == 0, run.stderr[-3000:]
-    return work
+    _SMALL_STUDY["run"] = BackgroundRun(work, "-c2")
+    return _SMALL_STUDY["run"]
+
+
+def _reads_small_study(item) -> bool:
+    return "small_study" in getattr(item, "fixturenames", ())
+
+
+def pytest_collection_modifyitems(items):
+    """The tests that read the small study last, in their own order."""
+    items.sort(key=_reads_small_study)
+
+
+def pytest_collection_finish(session):
+    if not session.config.option.collectonly and any(map(_reads_small_study, session.items)):
+        _start_small_study(session.config._tmp_path_factory)
+
+
+def pytest_sessionfinish(session):
+    run = _SMALL_STUDY.pop("run", None)
+    if run is not None:
+        run.stop()  # a session ended before the study (interrupted, -x): no job left running
+
+
+@pytest.fixture(scope="session")
+def small_study(tmp_path_factory) -> Path:
+    """A workflow copy with the CI config, run once from an empty results/ (``-c2``)."""
+    run = _SMALL_STUDY.get("run") or _start_small_study(tmp_path_factory)
+    done = run.wait(timeout=1200)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return run.workdir

@@ -134,12 +134,13 @@ def _kill_snakemake_at(work, seconds: float) -> str | None:
 
 
 @pytest.mark.slow
-def test_a_second_run_from_empty_killed_and_recovered_gives_identical_files(small_study, tmp_path):
+def test_a_second_run_from_empty_killed_and_recovered_gives_identical_files(request, tmp_path):
     """Two runs from an empty results/ give the same bytes in every file: the small study,
     and a second run that kill -9 stops at three random moments, each followed by the
     documented recovery (`msda recover`, then a rerun), which ends the dead run's jobs and
     leaves nothing half-written. Every job of the second run runs again, in a process of its
-    own, so a job whose output is not determined by its inputs shows here."""
+    own, so a job whose output is not determined by its inputs shows here. The small study
+    is asked for only to compare: this run goes on while it is computed."""
     from msda.run import processes_of
 
     work = copy_workflow(tmp_path)
@@ -160,6 +161,7 @@ def test_a_second_run_from_empty_killed_and_recovered_gives_identical_files(smal
     leftovers = [p for p in (work / "results").rglob("*") if p.name.endswith(".tmp")]
     assert not leftovers, leftovers
     assert not (work / "results" / "logs" / "run.json").exists()
+    small_study = request.getfixturevalue("small_study")
     assert_same_files(result_files(small_study), result_files(work))
 
 

@@ -2,7 +2,9 @@
 
 import io
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -75,3 +77,45 @@ def assert_same_files(first: dict[str, bytes], second: dict[str, bytes]) -> None
             a, b = (pd.read_parquet(io.BytesIO(f[name])) for f in (first, second))
             pd.testing.assert_frame_equal(a, b, check_exact=True, obj=name)
     assert not differ, f"{len(differ)} files differ: {differ[:10]}"
+
+
+class BackgroundRun:
+    """A snakemake run in ``workdir`` started now, in its own session, its output written to
+    files beside the folder; `wait` returns it finished, `stop` ends it and its jobs."""
+
+    def __init__(self, workdir: Path, *args: str):
+        self.workdir = workdir
+        self.out = workdir.with_name(workdir.name + ".stdout")
+        self.err = workdir.with_name(workdir.name + ".stderr")
+        with self.out.open("w") as out, self.err.open("w") as err:
+            self.process = subprocess.Popen(
+                [sys.executable, "-m", "snakemake", *args],
+                cwd=workdir,
+                stdout=out,
+                stderr=err,
+                start_new_session=True,
+            )
+
+    def wait(self, timeout: float) -> subprocess.CompletedProcess:
+        try:
+            self.process.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.stop()
+            raise
+        return subprocess.CompletedProcess(
+            self.process.args, self.process.returncode, self.out.read_text(), self.err.read_text()
+        )
+
+    def stop(self) -> None:
+        """SIGTERM to the run's process group (snakemake and its jobs), SIGKILL if it lingers."""
+        if self.process.poll() is not None:
+            return
+        for sig, grace in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
+            try:
+                os.killpg(self.process.pid, sig)
+                self.process.wait(timeout=grace)
+                return
+            except ProcessLookupError:
+                return
+            except subprocess.TimeoutExpired:
+                continue
