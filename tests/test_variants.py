@@ -168,3 +168,15 @@ def test_leaves_and_changed_sections(base_config):
     assert variants.leaves(overlay) == ("anchoring.table2", "aero.fin.clmax", "aero.beta_deg")
     other = merged(base_config, {"anchoring": {"table2": True}})
     assert variants.changed_sections(base_config, other) == ("anchoring",)
+
+
+def test_the_slurm_profile_sizes_only_rules_the_workflow_has():
+    """The SLURM profile's per-rule resources name declared rules: a renamed rule would
+    otherwise fall back to the default request without a word."""
+    from pathlib import Path
+
+    from msda.config import read_config_file
+
+    profile = Path(__file__).resolve().parents[1] / "workflow/profiles/slurm/profile.yaml"
+    named = set(read_config_file(profile)["set-resources"])
+    assert named and named <= set(variants.RULES) | set(variants.COMPARISON_RULES)

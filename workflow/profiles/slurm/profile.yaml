@@ -18,7 +18,7 @@ default-resources:
   cpus_per_task: 1
 set-resources:
   aero: {mem_mb: 400}
-  aircraft: {mem_mb: 400}
+  flight_model: {mem_mb: 400}
   tune: {mem_mb: 400, runtime: 5}
   reachability: {mem_mb: 500}
   bank_ps_figure: {mem_mb: 400}
