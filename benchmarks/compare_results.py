@@ -1,6 +1,7 @@
 """Compare two results folders by their manifests: the SHA-256 `files` map of each model
-folder's ``manifest.json`` (the main model's, each variant's and the comparison's), with
-the before side's paths renamed by a path map (CHANGELOG.md lists each change's).
+folder's ``manifest.json`` (the main model's, each variant's and the comparison's, as
+`msda.report.manifest.study_folders` finds them on either side), with the before side's
+paths renamed by a path map (CHANGELOG.md lists each change's).
 
 Prints, per manifest, the file counts, the paths on one side only and the paths whose
 checksum differs, and whether the recorded config and reads agree; the provenance fields and
@@ -14,12 +15,11 @@ checksum differs, and whether the recorded config and reads agree; the provenanc
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
-#: The manifests of a study's folders, relative to its results folder.
-MANIFESTS = ("manifest.json", "variants/paper_table2/manifest.json", "variants/manifest.json")
+from msda.report.manifest import read_manifest, study_folders
+
 #: Fields compared besides `files` (the provenance fields and `expected` may differ).
 COMPARED = ("config", "reads", "excluded", "unexpected")
 
@@ -33,8 +33,8 @@ def renamed(path: str, path_map: list[tuple[str, str]]) -> str:
 
 
 def compare(before: Path, after: Path, path_map: list[tuple[str, str]]) -> bool:
-    """Print the differences of two manifests; True if there are none."""
-    a, b = (json.loads(p.read_text()) for p in (before, after))
+    """Print the differences of two folders' manifests; True if there are none."""
+    a, b = (read_manifest(p) for p in (before, after))
     files_a = {renamed(k, path_map): v for k, v in a["files"].items()}
     files_b = b["files"]
     only_a, only_b = sorted(set(files_a) - set(files_b)), sorted(set(files_b) - set(files_a))
@@ -59,8 +59,8 @@ def main() -> int:
     )
     args = parser.parse_args()
     path_map = [tuple(r.split("=", 1)) for r in args.rename]
-    present = [m for m in MANIFESTS if (args.before / m).is_file() or (args.after / m).is_file()]
-    same = [compare(args.before / m, args.after / m, path_map) for m in present]
+    folders = dict.fromkeys(study_folders(args.before) + study_folders(args.after))
+    same = [compare(args.before / f, args.after / f, path_map) for f in folders]
     print("equal" if all(same) else "DIFFERENT")
     return 0 if all(same) else 1
 

@@ -19,8 +19,17 @@ def _script():
 
 
 def _manifest(folder: Path, files: dict, config=None) -> Path:
+    """A folder with a manifest of ``files`` made with ``config``, its provenance its own."""
     folder.mkdir(parents=True)
-    body = {"files": files, "config": config or {}, "git_revision": str(folder), "expected": []}
+    body = {
+        "files": files,
+        "config": config or {},
+        "git_revision": str(folder),
+        "packages": {"msda": str(folder)},
+        "expected": [],
+        "unexpected": [],
+        "seal": "",
+    }
     (folder / "manifest.json").write_text(json.dumps(body))
     return folder
 
@@ -32,14 +41,14 @@ def test_a_renamed_file_with_its_checksum_is_equal_and_any_other_change_is_not(
     before = _manifest(tmp_path / "a", {"derivatives/x.parquet": "1", "flights/y": "2"})
     after = _manifest(tmp_path / "b", {"model_derivatives/x.parquet": "1", "flights/y": "2"})
     path_map = [("derivatives/", "model_derivatives/")]
-    assert cr.compare(before / "manifest.json", after / "manifest.json", path_map)
-    assert not cr.compare(before / "manifest.json", after / "manifest.json", [])
+    assert cr.compare(before, after, path_map)
+    assert not cr.compare(before, after, [])
     changed = _manifest(tmp_path / "c", {"model_derivatives/x.parquet": "1", "flights/y": "3"})
-    assert not cr.compare(before / "manifest.json", changed / "manifest.json", path_map)
+    assert not cr.compare(before, changed, path_map)
     other_config = _manifest(
         tmp_path / "d", {"model_derivatives/x.parquet": "1", "flights/y": "2"}, {"k": 1}
     )
-    assert not cr.compare(before / "manifest.json", other_config / "manifest.json", path_map)
+    assert not cr.compare(before, other_config, path_map)
     out = capsys.readouterr().out
     assert "differs: flights/y" in out and "fields differing: ['config']" in out
     argv = [

@@ -325,6 +325,23 @@ def _prefixes(entry: str) -> list[str]:
     return [posixpath.join(*parts[: k + 1]) for k in range(len(parts))]
 
 
+def study_folders(results: Path) -> list[str]:
+    """The folders of a study that have manifests of their own, relative to ``results``: the
+    main model's (``.``) and, where its config names model variants, the comparison's
+    (``variants``) and each variant's (``variants/<name>``).
+
+    Raises
+    ------
+    FileNotFoundError, ManifestError
+        As `read_manifest`, for ``results`` itself.
+    """
+    manifest = read_manifest(results)
+    names = (
+        list(manifest["config"].get("variants") or {}) if VARIANTS in manifest["excluded"] else []
+    )
+    return ["."] + ([VARIANTS] + [f"{VARIANTS}/{n}" for n in names] if names else [])
+
+
 def verify_study(results: Path) -> dict[str, list[str]]:
     """`verify` of a results folder and, if it is a main model's, of every folder of the
     model variants its config names (each variant's, ``variants/<name>/``, and the
@@ -339,12 +356,7 @@ def verify_study(results: Path) -> dict[str, list[str]]:
     """
     results = Path(results)
     found = verify(results)
-    manifest = read_manifest(results)
-    names = (
-        list(manifest["config"].get("variants") or {}) if VARIANTS in manifest["excluded"] else []
-    )
-    folders = [VARIANTS] + [f"{VARIANTS}/{n}" for n in names] if names else []
-    for folder in folders:
+    for folder in study_folders(results)[1:]:
         if not (results / folder / MANIFEST).is_file():
             found["missing"].append(f"{folder}/{MANIFEST}")
             continue
