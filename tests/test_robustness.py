@@ -18,7 +18,13 @@ import pandas as pd
 import pytest
 from conftest import small_config
 from slurm_check import job_counts
-from workflow_copy import assert_same_files, copy_workflow, result_files, snakemake
+from workflow_copy import (
+    SNAKEMAKE,
+    assert_same_files,
+    copy_workflow,
+    result_files,
+    snakemake,
+)
 
 from msda.flight.gains import read_gains
 from msda.flight.trim_result import read_trim
@@ -120,7 +126,7 @@ def _kill_snakemake_at(work, seconds: float) -> str | None:
     """Start ``snakemake -c2``, kill -9 the snakemake process alone after ``seconds``; the
     run id it recorded (None if it had not yet started its jobs)."""
     process = subprocess.Popen(
-        [sys.executable, "-m", "snakemake", "-c2"],
+        [*SNAKEMAKE, "-c2"],
         cwd=work,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,

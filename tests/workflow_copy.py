@@ -16,6 +16,8 @@ from conftest import ROOT
 #: the workflow profile (it looks in ``profiles/default`` beside the Snakefile); ``.test``
 #: holds the CI config.
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "profiles", ".test")
+#: The venv's snakemake, as every run of a workflow copy starts it.
+SNAKEMAKE = (sys.executable, "-m", "snakemake")
 
 
 def copy_workflow(dest: Path) -> Path:
@@ -35,7 +37,7 @@ def copy_workflow(dest: Path) -> Path:
 def snakemake(workdir: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
     """Run the venv's snakemake in ``workdir``; output is captured as text."""
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", *args],
+        [*SNAKEMAKE, *args],
         cwd=workdir,
         capture_output=True,
         text=True,
@@ -89,7 +91,7 @@ class BackgroundRun:
         self.err = workdir.with_name(workdir.name + ".stderr")
         with self.out.open("w") as out, self.err.open("w") as err:
             self.process = subprocess.Popen(
-                [sys.executable, "-m", "snakemake", *args],
+                [*SNAKEMAKE, *args],
                 cwd=workdir,
                 stdout=out,
                 stderr=err,
